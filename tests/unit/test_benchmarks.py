@@ -82,3 +82,15 @@ def test_sweep_scaling_benchmark_smoke():
     }
     res = _load("bench_sweep").run(workers=(1, 2), sweep=sweep)
     assert res["cases"] == 2 and set(res["wall_s"]) == {1, 2} and res["speedup"] > 0
+
+
+def test_modes_benchmark_smoke():
+    """Both codes time the same blade; without pyBModes only rotorlab's time comes back."""
+    res = _load("bench_modes").run(repeat=1)
+    assert res["rotorlab_s"] > 0 and len(res["rotorlab_frequency_hz"]) == 6
+    if "pybmodes_s" in res:
+        # The same blade (the accuracy itself is tests/verification/test_structure_reference.py).
+        assert res["max_relative_difference"] < 5e-2, res
+        assert res["ratio_pybmodes_over_rotorlab"] > 0
+    else:
+        assert res["pybmodes"] == "not installed"
