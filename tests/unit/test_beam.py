@@ -140,7 +140,7 @@ def test_eccentric_point_masses_give_the_seed_actuation_moment():
     rotor = on.rotor
     xk = np.array([rotor.to_m(p.position) for p in rotor.point_masses])
     mk = np.array([p.mass for p in rotor.point_masses])
-    _, d1, _ = bending_basis(SMALL.n_flap, xk - on.root, on.length)
+    d1 = on.shapes["flap"](xk - on.root, 1)
     expected = rotor.rotor.rotor_speed**2 * h * (d1 @ (mk * xk))
     np.testing.assert_allclose(diff[on.slices["flap"]], expected, rtol=1e-12)
     assert np.allclose(diff[on.slices["lag"]], 0.0, atol=1e-9)

@@ -244,7 +244,7 @@ def test_floquet_equals_mbc_in_hover():
 
 
 def test_floquet_resolves_frequencies_beyond_40_per_rev():
-    # With the default 8 lag functions the highest lag mode is at 68/rev.  Floquet knows a
+    # With the default 8 lag functions the highest lag mode is at 59/rev.  Floquet knows a
     # frequency modulo 1/rev only; its branch must be resolved that far (it was capped at
     # 39/rev and reported lag 7 and 8 at 39.1 and 39.4/rev).  Reference: the
     # constant-coefficient (MBC) frequencies, within half a branch (0.5/rev).
@@ -254,8 +254,8 @@ def test_floquet_resolves_frequencies_beyond_40_per_rev():
     mb = stability(tr, "mbc")
     ours = np.array([m.frequency_per_rev for m in fl.modes])
     ref = [m.frequency_per_rev for m in mb.modes if m.mbc == "collective"]  # rotating frame
-    assert max(ref) > 60
-    for f in ref:  # every mode's frequency, the 68/rev one included, is found
+    assert max(ref) > 50
+    for f in ref:  # every mode's frequency, the 59/rev one included, is found
         assert np.abs(ours - f).min() < 0.5, (f, np.sort(ours))
 
 

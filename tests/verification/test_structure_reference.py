@@ -17,6 +17,7 @@ import pytest
 
 from rotorlab.analyses.modes import rotating_modes
 from rotorlab.definition import load_rotor
+from rotorlab.structure.beam import StructureSettings
 
 ROOT = Path(__file__).resolve().parents[2]
 REFERENCE = json.loads((Path(__file__).parent / "data" / "structure_reference.json").read_text())
@@ -34,21 +35,28 @@ def _script():
     return mod
 
 
-@pytest.mark.xfail(
+UNIFORM = pytest.mark.xfail(
     strict=True,
     raises=AssertionError,
     reason="uniform-cantilever shape functions are smooth and converge only like 1/n through "
-    "the 0.20R stiffness step (curvature and twist rate jump there): at the default "
-    "8/8/5 the first lag is 1.3 % and the first torsion 2.0 % high",
+    "the 0.20R stiffness step (curvature and twist rate jump there): at 8/8/5 the first lag "
+    "is 1.3 % and the first torsion 2.0 % high",
+)
+
+
+@pytest.mark.parametrize(
+    "basis", ["blade-modes", pytest.param("uniform-cantilever", marks=UNIFORM)]
 )
 @pytest.mark.parametrize("name", sorted(REFERENCE["rotors"]))
-def test_rotating_frequencies_match_pybmodes(name):
+def test_rotating_frequencies_match_pybmodes(name, basis):
     ref = REFERENCE["rotors"][name]
     rotor, dropped = _script().reference_variant(load_rotor(name))
     assert dropped == ref["variant"]  # the reference was built for this very problem
     # A converged reference: its own discretization error is far below the tolerance.
     assert ref["change_between_last_two_refinements"] < 1e-5
-    modes = rotating_modes(rotor).modes[: len(ref["modes"])]  # default shape functions
+    # Default numbers of shape functions (8 flap, 8 lag, 5 torsion).
+    modes = rotating_modes(rotor, settings=StructureSettings(shape_functions=basis)).modes
+    modes = modes[: len(ref["modes"])]
     for got, want in zip(modes, ref["modes"], strict=True):
         assert got.label == want["kind"], (got, want)
         assert got.frequency_hz == pytest.approx(want["frequency_hz"], rel=TOLERANCE), (got, want)

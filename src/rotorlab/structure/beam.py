@@ -27,10 +27,14 @@ from functools import cached_property
 import numpy as np
 
 from ..definition import HingeRoot, RotorDefinition
+from .fem import bending_modes, torsion_modes
 from .linearize import inputs_read
-from .quadrature import gauss_segments
+from .quadrature import gauss_segments, running_integral
 from .sections import section_fields
 from .shapes import bending_basis, torsion_basis
+
+#: Galerkin bases: the blade's own finite-element modes, or uniform-cantilever modes.
+SHAPE_FUNCTIONS = ("blade-modes", "uniform-cantilever")
 
 
 @dataclass(frozen=True)
@@ -61,8 +65,19 @@ class StructureSettings:
     points_per_segment: int = 6
     max_segment_fraction: float = 0.05
     strain_rate_damping: float = 0.0
+    shape_functions: str = "blade-modes"
+    rotating_modes: bool = True
+    element_degree: int = 5
 
     def __post_init__(self):
+        if self.shape_functions not in SHAPE_FUNCTIONS:
+            raise ValueError(
+                f"StructureSettings.shape_functions must be one of {SHAPE_FUNCTIONS}, got {self.shape_functions!r}"
+            )
+        if not isinstance(self.element_degree, int) or not 3 <= self.element_degree <= 9:
+            raise ValueError(
+                f"StructureSettings.element_degree must be an integer in 3..9, got {self.element_degree!r}"
+            )
         for name in ("n_flap", "n_lag", "n_torsion", "points_per_segment"):
             value = getattr(self, name)
             if not isinstance(value, int) or value < (1 if name == "points_per_segment" else 0):
@@ -144,6 +159,7 @@ class BeamModel:
     root_springs: tuple
     actuators: tuple = ()
     attachments: tuple = ()
+    shapes: dict | None = None
 
     # --- layout -----------------------------------------------------------------------
     @property
@@ -160,17 +176,8 @@ class BeamModel:
     def deflections(self, q, s) -> dict:
         """Lag ``v`` (m), flap ``w`` (m) and twist ``phi`` (rad) at distances ``s`` (m) from the root."""
         s = np.asarray(s, dtype=float)
-        rigid = isinstance(self.rotor.rotor.root, HingeRoot)
-        pv, _, _ = bending_basis(self.settings.n_lag, s, self.length, rigid, self.attachments)
-        pw, _, _ = bending_basis(self.settings.n_flap, s, self.length, rigid, self.attachments)
-        pt, _ = torsion_basis(self.settings.n_torsion, s, self.length)
-        sl = self.slices
-        q = np.asarray(q)
-        return {
-            "lag": q[..., sl["lag"]] @ pv,
-            "flap": q[..., sl["flap"]] @ pw,
-            "torsion": q[..., sl["torsion"]] @ pt,
-        }
+        sl, q = self.slices, np.asarray(q)
+        return {kind: q[..., sl[kind]] @ self.shapes[kind](s, 0) for kind in sl}
 
     # --- the residual -----------------------------------------------------------------
     def residual(
@@ -565,60 +572,47 @@ def build_beam(
     fields["ip_w"] = fields["iyy_w"] + fields["izz_w"]
 
     # Centrifugal tension per Omega^2: T(x)/Omega^2 = int_x^R m r dr + sum_k m_k r_k [r_k > x].
-    def outboard(x, integrand):
-        qx = gauss_segments(
-            np.concatenate([[x, tip], breaks[breaks > x]]), settings.points_per_segment
-        )
-        return qx.integrate(integrand(qx.r))
+    def tension_unit_at(x):
+        inboard = running_integral(lambda rr: sec("mass_per_length", rr) * rr, x, breaks)
+        total = running_integral(lambda rr: sec("mass_per_length", rr) * rr, [tip], breaks)[0]
+        return total - inboard + (pm_m * pm_r) @ (pm_r[:, None] > np.asarray(x)[None, :])
 
-    tension_unit = np.array(
-        [
-            outboard(x, lambda rr: sec("mass_per_length", rr) * rr)
-            + np.sum(pm_m * pm_r * (pm_r > x))
-            for x in rg
-        ]
-    )
-    fields["tension_unit"] = np.concatenate([tension_unit, np.zeros(n_p)])
+    fields["tension_unit"] = np.concatenate([tension_unit_at(rg), np.zeros(n_p)])
 
     # Attachment modes for the active SMA rods (their couples kink the blade).
     attach = tuple(
         (rotor.to_m(a.start) - root, rotor.to_m(a.end) - root) for a in rotor.active_sma_actuators
     )
+    shapes = _shape_functions(rotor, settings, sec, breaks, attach, tension_unit_at)
     basis = {}
-    for key, n_modes in (("v", settings.n_lag), ("w", settings.n_flap)):
-        p0, p1, p2 = bending_basis(n_modes, r - root, length, hinged, attach)
-        basis[f"{key}0"], basis[f"{key}1"], basis[f"{key}2"] = p0, p1, p2
-        basis[f"{key}1_root"] = bending_basis(n_modes, np.array([0.0]), length, hinged, attach)[1][
-            :, 0
-        ]
-    basis["t0"], basis["t1"] = torsion_basis(settings.n_torsion, r - root, length)
-
-    def lag_shape(rr):
-        return bending_basis(settings.n_lag, rr - root, length, hinged, attach)[0]
+    for key, kind in (("v", "lag"), ("w", "flap")):
+        fn = shapes[kind]
+        basis[f"{key}0"], basis[f"{key}1"], basis[f"{key}2"] = (fn(r - root, d) for d in range(3))
+        basis[f"{key}1_root"] = fn(np.array([0.0]), 1)[:, 0]
+    basis["t0"], basis["t1"] = shapes["torsion"](r - root, 0), shapes["torsion"](r - root, 1)
 
     # g_lag[j, n] = int_{x_n}^R m Psi_j dx + sum_k m_k Psi_j(x_k) [x_k > x_n]  (Gauss nodes only)
+    lag = shapes["lag"]
+
+    def m_psi(rr):
+        return lag(rr - root, 0) * sec("mass_per_length", rr)
+
+    inboard = running_integral(m_psi, rg, breaks)
+    total = running_integral(m_psi, [tip], breaks)
+    pm_shape = lag(pm_r - root, 0) if n_p else np.zeros((basis["v0"].shape[0], 0))
     g = np.zeros((basis["v0"].shape[0], r.size))
-    pm_shape = lag_shape(pm_r) if n_p else np.zeros((basis["v0"].shape[0], 0))
-    for n, x in enumerate(rg):
-        qx = gauss_segments(
-            np.concatenate([[x, tip], breaks[breaks > x]]), settings.points_per_segment
-        )
-        g[:, n] = lag_shape(qx.r) @ (sec("mass_per_length", qx.r) * qx.weight) + pm_shape @ (
-            pm_m * (pm_r > x)
-        )
+    g[:, :n_g] = total - inboard + pm_shape @ (pm_m[:, None] * (pm_r[:, None] > rg[None, :]))
     basis["g_lag"] = g
 
     # h[j, k, n] = int_root^{x_n} Psi_j' Psi_k' dx  (every node: the point masses need u_dot too)
-    for key, n_modes in (("lag", settings.n_lag), ("flap", settings.n_flap)):
-        nf = n_modes + int(hinged) + len(attach)
-        h = np.zeros((nf, nf, r.size))
-        for n, x in enumerate(r):
-            qx = gauss_segments(
-                np.concatenate([[root, x], breaks[breaks < x]]), settings.points_per_segment
-            )
-            d1 = bending_basis(n_modes, qx.r - root, length, hinged, attach)[1]
-            h[:, :, n] = (d1 * qx.weight) @ d1.T
-        basis[f"h_{key}"] = h
+    for kind in ("lag", "flap"):
+        fn = shapes[kind]
+
+        def slopes_squared(rr, fn=fn):
+            d1 = fn(rr - root, 1)
+            return d1[:, None, :] * d1[None, :, :]
+
+        basis[f"h_{kind}"] = running_integral(slopes_squared, r, breaks)
 
     springs = (0.0, 0.0)
     if hinged:
@@ -636,8 +630,8 @@ def build_beam(
                 force=act.tension,
                 offset=act.offset,
                 twist=sec("twist", np.array([ra, rb])),
-                lag_slope=bending_basis(settings.n_lag, ends, length, hinged, attach)[1],
-                flap_slope=bending_basis(settings.n_flap, ends, length, hinged, attach)[1],
+                lag_slope=shapes["lag"](ends, 1),
+                flap_slope=shapes["flap"](ends, 1),
             )
         )
         compression += act.tension * np.where((r >= ra) & (r <= rb), weight, 0.0)
@@ -659,7 +653,100 @@ def build_beam(
         root_springs=springs,
         actuators=tuple(actuators),
         attachments=attach,
+        shapes=shapes,
     )
+
+
+def _shape_functions(rotor, settings, sec, breaks, attach, tension_unit_at) -> dict:
+    """Galerkin shape functions per group: ``fn(s, k)`` -> (n_functions, n) ``d^k/ds^k``.
+
+    ``s`` is the distance from the root (m).  ``"blade-modes"``: the blade's own modes
+    (:mod:`rotorlab.structure.fem`), one p-element per quadrature segment, so the basis is a
+    polynomial inside every segment and the Galerkin integrals stay exact;
+    ``"uniform-cantilever"``: the modes of a uniform cantilever (:mod:`.shapes`).  A hinged
+    root prepends the rigid rotation ``s / L`` to each bending set (the hinged blade's modes
+    are that plus the modes of the blade clamped at the hinge, and the rigid blade stays
+    exactly representable with no elastic function), and each active SMA rod appends its
+    attachment function to both bending sets.
+    """
+    root, tip = rotor.root_offset_m, rotor.rotor.radius
+    length = tip - root
+    hinged = isinstance(rotor.rotor.root, HingeRoot)
+    n_lag, n_flap, n_tor = settings.n_lag, settings.n_flap, settings.n_torsion
+    if settings.shape_functions == "uniform-cantilever":
+        return {
+            "lag": lambda s, k: bending_basis(n_lag, s, length, hinged, attach)[k],
+            "flap": lambda s, k: bending_basis(n_flap, s, length, hinged, attach)[k],
+            "torsion": lambda s, k: torsion_basis(n_tor, s, length)[k],
+        }
+    mesh = np.asarray(breaks, dtype=float) - root
+    deg = settings.element_degree
+    om2 = rotor.rotor.rotor_speed**2 if settings.rotating_modes else 0.0
+    pm = rotor.point_masses
+
+    def field(name):
+        return lambda s: sec(name, s + root)
+
+    def tension(s):
+        return om2 * tension_unit_at(s + root)
+
+    modes = {
+        kind: bending_modes(
+            mesh,
+            field(stiffness),
+            field("mass_per_length"),
+            n,
+            tension=tension if om2 else None,
+            softening=om2 if kind == "lag" else 0.0,
+            point_masses=[(rotor.to_m(p.position) - root, p.mass) for p in pm],
+            degree=deg,
+        )
+        for kind, stiffness, n in (
+            ("lag", "lag_stiffness", n_lag),
+            ("flap", "flap_stiffness", n_flap),
+        )
+    }
+
+    def inertia(s):
+        r = s + root
+        return sec("mass_per_length", r) * (sec("km1", r) ** 2 + sec("km2", r) ** 2)
+
+    def trapeze(s):
+        return tension(s) * sec("ka", s + root) ** 2
+
+    def propeller(s):
+        # Omega^2 (I_yy - I_zz) cos 2 theta_tw: the propeller moment's stiffness at zero pitch.
+        r = s + root
+        spread = sec("km2", r) ** 2 - sec("km1", r) ** 2
+        return om2 * sec("mass_per_length", r) * spread * np.cos(2 * sec("twist", r))
+
+    modes["torsion"] = torsion_modes(
+        mesh,
+        field("torsional_stiffness"),
+        inertia,
+        n_tor,
+        point_inertias=[
+            (rotor.to_m(p.position) - root, p.mass * (p.chordwise_offset**2 + p.vertical_offset**2))
+            for p in pm
+        ],
+        potential=(trapeze, propeller) if om2 else None,
+        degree=deg,
+    )
+
+    def bending(kind):
+        own = modes[kind]
+
+        def fn(s, k):
+            extra = bending_basis(0, s, length, hinged, attach)[k]  # rigid, attachments
+            rows = [own(s, k)]
+            if hinged:
+                rows.insert(0, extra[:1])
+                extra = extra[1:]
+            return np.concatenate([*rows, extra])
+
+        return fn
+
+    return {"lag": bending("lag"), "flap": bending("flap"), "torsion": modes["torsion"]}
 
 
 def _breaks(rotor, sec, root, tip, max_fraction, extra=()) -> np.ndarray:
