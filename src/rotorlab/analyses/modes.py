@@ -18,6 +18,7 @@ from ..definition import RotorDefinition
 from ..solvers.eigen import quadratic_eigen
 from ..solvers.newton import newton
 from ..structure.beam import BeamModel, StructureSettings, build_beam
+from ..threads import single_blas_thread
 
 GROUPS = ("lag", "flap", "torsion")
 
@@ -185,7 +186,8 @@ def rotating_modes(
     om = beam.omega if omega is None else float(omega)
     q0 = static_equilibrium(beam, theta_c, om).x if about_static else np.zeros(beam.n_dof)
     M, C, K = linear_matrices(beam, q0, theta_c, om)
-    eig = quadratic_eigen(M, C, K)
+    with single_blas_thread():  # a few dozen dofs: threads only contend
+        eig = quadratic_eigen(M, C, K)
     lam, vec = eig.eigenvalues, eig.vectors
     if n_modes is not None:
         lam, vec = lam[:n_modes], vec[:, :n_modes]

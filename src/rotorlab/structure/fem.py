@@ -35,6 +35,8 @@ from functools import cache
 import numpy as np
 from scipy.linalg import eigh
 
+from ..threads import single_blas_thread
+
 
 @cache
 def _local_polynomials(kind: str, degree: int):
@@ -164,9 +166,10 @@ def _solve(K, M, constrained, n_modes, idx, kind, degree, mesh) -> FEModes:
     n_modes = min(n_modes, free.size)
     if n_modes == 0:
         return FEModes(kind, degree, mesh, np.zeros((0, *idx.shape)), np.zeros(0))
-    # The full "gv" driver: at these sizes (~150 dofs) it is several times faster than the
-    # subset driver, which is pathologically slow under BLAS threading.
-    w2, x = eigh(K[np.ix_(free, free)], M[np.ix_(free, free)], driver="gv")
+    # One BLAS thread and the full "gv" driver: at ~150 dofs threads only contend (a loaded
+    # 2-core machine took 1.3 s instead of 17 ms), and the subset driver is slower still.
+    with single_blas_thread():
+        w2, x = eigh(K[np.ix_(free, free)], M[np.ix_(free, free)], driver="gv")
     w2, x = w2[:n_modes], x[:, :n_modes]
     full = np.zeros((K.shape[0], n_modes))
     full[free] = x
