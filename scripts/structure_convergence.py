@@ -8,7 +8,9 @@ Prints the tables of ``docs/structure.md``:
    and the uniform-cantilever modes;
 2. a uniform rotating cantilever with a tip mass equal to the blade mass at
    ``Omega_bar = 12`` against Bir (2010), NREL/CP-500-47953, table 5 (4 digits);
-3. the blade-mode basis with its non-rotating variant and two element degrees.
+3. the blade-mode basis with its non-rotating variant and cubic elements;
+4. the rotating frequencies of the bundled blades with the defaults, and the MRF zone's
+   effect.
 
 Run: ``python scripts/structure_convergence.py`` (about a minute on two cores).
 """
@@ -95,5 +97,26 @@ def main():
         )
 
 
+def frequency_table():
+    """Print the first eight rotating modes of the bundled blades and the MRF zone's shift."""
+    from rotorlab.definition import loads_rotor
+
+    active = 'extends = "bo105-smart"\nname = "m"\n[[mrf_zones]]\nname = "mrf"\nactive = true\n'
+    base, smart, mrf = (
+        rotating_modes(r, n_modes=8).modes
+        for r in (load_rotor("bo105-baseline"), load_rotor("bo105-smart"), loads_rotor(active))
+    )
+    print("\n| mode | bo105-baseline [/rev] | [Hz] | bo105-smart [/rev] | [Hz] | smart, MRF active [/rev] | shift by MRF |")
+    print("|---|---|---|---|---|---|---|")
+    for a, b, c in zip(base, smart, mrf, strict=True):
+        shift = 100 * (c.frequency_per_rev / b.frequency_per_rev - 1)
+        print(
+            f"| {a.label} {a.order} | {a.frequency_per_rev:.4f} | {a.frequency_hz:.2f} | "
+            f"{b.frequency_per_rev:.4f} | {b.frequency_hz:.2f} | {c.frequency_per_rev:.4f} | "
+            f"{shift:+.2f} % |"
+        )
+
+
 if __name__ == "__main__":
+    frequency_table()
     main()
