@@ -16,7 +16,14 @@ from .loader import (
     rotor_from_dict,
     save_rotor,
 )
-from .rotor import Atmosphere, CantileverRoot, HingeRoot, RotorDefinition, RotorSection
+from .rotor import (
+    Atmosphere,
+    CantileverRoot,
+    ElastomericDamper,
+    HingeRoot,
+    RotorDefinition,
+    RotorSection,
+)
 
 __all__ = [
     "SMA_FORCE_PER_RIBBON_N",
@@ -25,6 +32,7 @@ __all__ = [
     "BladeTable",
     "C81Airfoil",
     "CantileverRoot",
+    "ElastomericDamper",
     "HingeRoot",
     "MRFZone",
     "PointMass",

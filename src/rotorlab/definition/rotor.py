@@ -28,27 +28,109 @@ class CantileverRoot(DefinitionModel):
     ----------
     offset : float
         Radial position of the clamp, >= 0.
+    pitch_link_stiffness : float, optional
+        ``K_pl``, N m/rad, > 0: torsional stiffness of the control system (pitch link,
+        swashplate) between the control input and the blade root, a torsion spring on
+        the root pitch.  Absent: a rigid control system (the torsion is clamped).
     """
 
     kind: Literal["cantilever"]
     offset: NonNegative = 0.0
+    pitch_link_stiffness: Positive | None = None
+
+
+class ElastomericDamper(DefinitionModel):
+    """Linear elastomeric lag damper: complex stiffness ``K' + i K''`` at one frequency.
+
+    In the time domain it is a spring ``K'`` in parallel with a viscous damper
+    ``C = K'' / omega_ref``: the simplest linear representation, exact at the reference
+    frequency ``omega_ref`` (where the damper's complex stiffness is measured, usually
+    the lag frequency) and only there; a real elastomer's loss stiffness varies less with
+    frequency than ``C omega`` does.
+
+    Attributes
+    ----------
+    storage_stiffness : float
+        ``K'``, N m/rad, >= 0 (in-phase stiffness about the lag hinge).
+    loss_stiffness : float
+        ``K''``, N m/rad, >= 0 (quadrature stiffness about the lag hinge).
+    reference_frequency : float, optional
+        ``omega_ref``, rad/s, > 0.
+    reference_frequency_per_rev : float, optional
+        ``omega_ref / Omega``, > 0; give exactly one of the two.
+    """
+
+    storage_stiffness: NonNegative
+    loss_stiffness: NonNegative
+    reference_frequency: Positive | None = None
+    reference_frequency_per_rev: Positive | None = None
+
+    @model_validator(mode="after")
+    def _one_reference(self):
+        given = [self.reference_frequency is not None, self.reference_frequency_per_rev is not None]
+        if sum(given) != 1:
+            raise ValueError(
+                "give exactly one of reference_frequency (rad/s) and "
+                f"reference_frequency_per_rev, got reference_frequency = {self.reference_frequency}, "
+                f"reference_frequency_per_rev = {self.reference_frequency_per_rev}"
+            )
+        return self
+
+    def reference_rad_s(self, rotor_speed: float) -> float:
+        """Return ``omega_ref`` (rad/s) at the rotor speed ``Omega`` (rad/s)."""
+        if self.reference_frequency is not None:
+            return self.reference_frequency
+        return self.reference_frequency_per_rev * rotor_speed
+
+    def viscous_equivalent(self, rotor_speed: float) -> float:
+        """Return ``C = K'' / omega_ref`` (N m s/rad) at the rotor speed ``Omega`` (rad/s)."""
+        return self.loss_stiffness / self.reference_rad_s(rotor_speed)
 
 
 class HingeRoot(DefinitionModel):
-    """Articulated root: flap and lag hinges at ``offset`` with optional springs.
+    """Articulated root: a flap hinge at ``offset``, a lag hinge at ``lag_offset``.
+
+    The flap hinge comes first (inboard), the lag hinge at or outboard of it, as on most
+    articulated hubs; the blade between the two hinges is rigid in lag.
 
     Attributes
     ----------
     offset : float
-        Radial position of the hinges, >= 0.
+        Radial position of the flap hinge (and of the lag hinge unless ``lag_offset``
+        is given), >= 0.
+    lag_offset : float, optional
+        Radial position of the lag hinge, at or outboard of ``offset`` and below the
+        tip; default ``offset`` (coincident hinges).
     flap_spring, lag_spring : float
-        Hinge spring stiffness, N m/rad (default 0: a free hinge).
+        Hinge spring stiffness ``K_beta``, ``K_zeta``, N m/rad (default 0: a free hinge).
+    lag_damper : float
+        ``C_zeta``, N m s/rad, >= 0: linear viscous lag damper, moment ``-C_zeta zeta_dot``
+        about the lag hinge (default 0).
+    elastomeric_damper : ElastomericDamper, optional
+        Linear elastomeric lag damper, in parallel with the spring and the viscous damper.
+    pitch_link_stiffness : float, optional
+        ``K_pl``, N m/rad, > 0: control-system torsional stiffness at the root (see
+        :class:`CantileverRoot`); absent: rigid.
+    delta3_deg : float
+        ``delta_3``, deg, in [-70, 70]: kinematic pitch-flap coupling, the root pitch
+        changes by ``-tan(delta_3) beta`` with ``beta`` the flap hinge rotation (positive
+        ``delta_3``: flap up, pitch down).  Default 0.
     """
 
     kind: Literal["hinge"]
     offset: NonNegative = 0.0
+    lag_offset: NonNegative | None = None
     flap_spring: NonNegative = 0.0
     lag_spring: NonNegative = 0.0
+    lag_damper: NonNegative = 0.0
+    elastomeric_damper: ElastomericDamper | None = None
+    pitch_link_stiffness: Positive | None = None
+    delta3_deg: Annotated[float, Field(ge=-70, le=70, allow_inf_nan=False)] = 0.0
+
+    @property
+    def lag_hinge(self) -> float:
+        """Radial position of the lag hinge (file's radial basis)."""
+        return self.offset if self.lag_offset is None else self.lag_offset
 
 
 RootBoundary = Annotated[CantileverRoot | HingeRoot, Field(discriminator="kind")]
@@ -143,6 +225,18 @@ class RotorDefinition(DefinitionModel):
         return self.to_m(self.rotor.root.offset)
 
     @property
+    def lag_hinge_offset_m(self) -> float:
+        """Radial position of the lag hinge, m (the clamp for a cantilever root)."""
+        root = self.rotor.root
+        return self.to_m(root.lag_hinge) if isinstance(root, HingeRoot) else self.root_offset_m
+
+    @property
+    def delta3(self) -> float:
+        """Pitch-flap coupling angle ``delta_3``, rad (0 for a cantilever root)."""
+        root = self.rotor.root
+        return math.radians(root.delta3_deg) if isinstance(root, HingeRoot) else 0.0
+
+    @property
     def root_cutout_m(self) -> float:
         """Inboard end of the aerodynamic span, m."""
         return self.to_m(self.rotor.root_cutout)
@@ -178,6 +272,13 @@ def _consistency_problems(d: RotorDefinition):
 
     if root >= tip:
         yield f"rotor.root.offset: {root} must be inside the blade, below the tip {tip} {unit}{hint}"
+    if isinstance(d.rotor.root, HingeRoot) and d.rotor.root.lag_offset is not None:
+        lag = d.rotor.root.lag_offset
+        if not root <= lag < tip:
+            yield (
+                f"rotor.root.lag_offset: {lag} must be at or outboard of the flap hinge "
+                f"rotor.root.offset = {root} and below the tip {tip} {unit}{hint}"
+            )
     if d.rotor.root_cutout >= tip:
         yield f"rotor.root_cutout: {d.rotor.root_cutout} must be below the tip {tip} {unit}{hint}"
     if abs(st[-1] - tip) > _TOL * tip:

@@ -26,11 +26,20 @@ from functools import cached_property
 
 import numpy as np
 
-from ..definition import HingeRoot, RotorDefinition
+from ..definition import RotorDefinition
+from .hub import (
+    RootRestraint,
+    bending_frames,
+    hub_bending_basis,
+    pitch_flap_function,
+    root_matrices,
+    root_restraint,
+    with_root_pitch,
+)
 from .linearize import inputs_read
 from .quadrature import gauss_segments
 from .sections import section_fields
-from .shapes import bending_basis, torsion_basis
+from .shapes import torsion_basis
 
 
 @dataclass(frozen=True)
@@ -41,7 +50,8 @@ class StructureSettings:
     ----------
     n_flap, n_lag, n_torsion : int
         Number of cantilever bending modes for flap and lag, and of torsion modes.
-        A hinged root adds one rigid rotation to each bending set.
+        A hinged root adds one rigid rotation to each bending set, a flexible pitch
+        link one rigid root pitch to the torsion set.
     points_per_segment : int
         Gauss points between consecutive property breaks.
     max_segment_fraction : float
@@ -144,6 +154,7 @@ class BeamModel:
     root_springs: tuple
     actuators: tuple = ()
     attachments: tuple = ()
+    restraint: RootRestraint = RootRestraint()
 
     # --- layout -----------------------------------------------------------------------
     @property
@@ -160,10 +171,16 @@ class BeamModel:
     def deflections(self, q, s) -> dict:
         """Lag ``v`` (m), flap ``w`` (m) and twist ``phi`` (rad) at distances ``s`` (m) from the root."""
         s = np.asarray(s, dtype=float)
-        rigid = isinstance(self.rotor.rotor.root, HingeRoot)
-        pv, _, _ = bending_basis(self.settings.n_lag, s, self.length, rigid, self.attachments)
-        pw, _, _ = bending_basis(self.settings.n_flap, s, self.length, rigid, self.attachments)
-        pt, _ = torsion_basis(self.settings.n_torsion, s, self.length)
+        frames, tip, att = bending_frames(self.rotor), self.root + self.length, self.attachments
+        pv = hub_bending_basis(
+            self.settings.n_lag, self.root + s, frames["v"], tip, self.root, att
+        )[0]
+        pw = hub_bending_basis(
+            self.settings.n_flap, self.root + s, frames["w"], tip, self.root, att
+        )[0]
+        pt, _ = with_root_pitch(
+            *torsion_basis(self.settings.n_torsion, s, self.length), self.restraint
+        )
         sl = self.slices
         q = np.asarray(q)
         return {
@@ -206,7 +223,11 @@ class BeamModel:
         r = np.concatenate(out, axis=-1)
         for act in self.actuators:
             r = r - act.generalized_force(theta_c, self.n_lag, self.n_flap, self.n_torsion)
-        return r + q @ self._root_spring_matrix if self._root_spring_matrix is not None else r
+        if self._root_spring_matrix is not None:
+            r = r + q @ self._root_spring_matrix
+        if self._root_damping_matrix is not None:  # lag damper, linear in the rates
+            r = r + qd @ self._root_damping_matrix
+        return r
 
     def jacobians(
         self,
@@ -262,6 +283,8 @@ class BeamModel:
             out[x] = J
         if self._root_spring_matrix is not None and "q" in out:
             out["q"] = out["q"] + self._root_spring_matrix.T
+        if self._root_damping_matrix is not None and "qd" in out:
+            out["qd"] = out["qd"] + self._root_damping_matrix.T
         return out
 
     # --- pieces of the residual ---------------------------------------------------------
@@ -283,7 +306,7 @@ class BeamModel:
             _quadratic(Vd, hl, Vd) + _quadratic(V, hl, Vdd)
             + _quadratic(Wd, hf, Wd) + _quadratic(W, hf, Wdd)
         )  # fmt: skip
-        return {
+        z = {
             "v": V @ b["v0"],
             "w": W @ b["w0"],  # enters no residual term; used by load summation
             "v1": V @ b["v1"],
@@ -306,6 +329,10 @@ class BeamModel:
             "wdd": Wdd @ b["w0"],
             "phidd": Pdd @ b["t0"],
         }
+        if "pitch_flap" in b:  # delta3: root pitch -tan(delta_3) beta and its rates
+            pf = b["pitch_flap"]
+            z.update(pitch_flap=W @ pf, pitch_flap_d=Wd @ pf, pitch_flap_dd=Wdd @ pf)
+        return z
 
     def inertial_loads(self, z, ang, angd, angdd, om=None) -> dict:
         """D'Alembert load densities of the sections, times the node weights.
@@ -405,20 +432,29 @@ class BeamModel:
     def total_pitch(self, z, pitch):
         """Section pitch ``Theta = theta_c + theta_tw + phi`` (rad) and its rates at the nodes.
 
-        ``pitch`` is ``(theta_c, theta_c_dot, theta_c_ddot)``, each scalar or (...,).
+        ``pitch`` is ``(theta_c, theta_c_dot, theta_c_ddot)``, each scalar or (...,).  With
+        pitch-flap coupling the root pitch is ``theta_c - tan(delta_3) beta``
+        (:mod:`rotorlab.structure.hub`).
         """
         th, thd, thdd = (np.asarray(p)[..., None] for p in pitch)
+        if "pitch_flap" in z:  # kinematic pitch-flap coupling (delta3) of a hinged root
+            th = th + z["pitch_flap"]
+            thd = thd + z["pitch_flap_d"]
+            thdd = thdd + z["pitch_flap_dd"]
         return self.fields["twist"] + th + z["phi"], thd + z["phid"], thdd + z["phidd"]
 
     @cached_property
     def _outputs(self) -> dict:
         """Test-function basis of each nodal force, per coordinate group."""
         b = self.basis
-        return {
+        out = {
             "lag": [("f_v", b["v0"]), ("f_v1", b["v1"]), ("f_v2", b["v2"])],
             "flap": [("f_w", b["w0"]), ("f_w1", b["w1"]), ("f_w2", b["w2"])],
             "torsion": [("f_p", b["t0"]), ("f_p1", b["t1"])],
         }
+        if "pitch_flap" in b:  # the pitching moment's work through delta theta = -tan(d3) d beta
+            out["flap"].append(("f_p", b["pitch_flap"]))
+        return out
 
     @cached_property
     def _embedded(self) -> dict:
@@ -430,7 +466,7 @@ class BeamModel:
             e[sl[group]] = mat
             return e
 
-        return {
+        out = {
             "q": {
                 "v": embed("lag", b["v0"]),
                 "w": embed("flap", b["w0"]),
@@ -456,6 +492,10 @@ class BeamModel:
                 "phidd": embed("torsion", b["t0"]),
             },
         }
+        if "pitch_flap" in b:
+            e = embed("flap", b["pitch_flap"])
+            out["q"]["pitch_flap"], out["qd"]["pitch_flap_d"], out["qdd"]["pitch_flap_dd"] = e, e, e
+        return out
 
     def radial_inertia_beyond_tension(self, z, ang, angd, om=None):
         """Second-order radial D'Alembert force the tension leaves out (N per node).
@@ -501,16 +541,18 @@ class BeamModel:
         }
 
     @cached_property
+    def _root_matrices(self):
+        return root_matrices(self.restraint, self.basis, self.slices, self.n_dof)
+
+    @property
     def _root_spring_matrix(self):
-        """Hinge-spring stiffness in modal coordinates (None for a cantilever)."""
-        k_lag, k_flap = self.root_springs
-        if not (k_lag or k_flap):
-            return None
-        K = np.zeros((self.n_dof, self.n_dof))
-        sl, b = self.slices, self.basis
-        K[sl["lag"], sl["lag"]] = k_lag * np.outer(b["v1_root"], b["v1_root"])
-        K[sl["flap"], sl["flap"]] = k_flap * np.outer(b["w1_root"], b["w1_root"])
-        return K
+        """Hinge springs and pitch link in modal coordinates (None without any)."""
+        return self._root_matrices[0]
+
+    @property
+    def _root_damping_matrix(self):
+        """Lag damper in modal coordinates (None without one)."""
+        return self._root_matrices[1]
 
 
 def build_beam(
@@ -527,10 +569,12 @@ def build_beam(
     root = rotor.root_offset_m
     tip = rotor.rotor.radius
     length = tip - root
-    hinged = isinstance(rotor.rotor.root, HingeRoot)
+    frames = bending_frames(rotor)
+    restraint = root_restraint(rotor)
     pm_r = np.array([rotor.to_m(p.position) for p in rotor.point_masses])
     pm_m = np.array([p.mass for p in rotor.point_masses])
 
+    extra_breaks = (*extra_breaks, rotor.lag_hinge_offset_m)  # the lag functions' kink
     breaks = _breaks(rotor, sec, root, tip, settings.max_segment_fraction, extra_breaks)
     quad = gauss_segments(breaks, settings.points_per_segment)
     rg, wg = quad.r, quad.weight
@@ -584,17 +628,20 @@ def build_beam(
     attach = tuple(
         (rotor.to_m(a.start) - root, rotor.to_m(a.end) - root) for a in rotor.active_sma_actuators
     )
+
+    def shapes(key, n_modes, rr):  # "v" or "w" functions at radii rr (m)
+        return hub_bending_basis(n_modes, rr, frames[key], tip, root, attach)
+
     basis = {}
     for key, n_modes in (("v", settings.n_lag), ("w", settings.n_flap)):
-        p0, p1, p2 = bending_basis(n_modes, r - root, length, hinged, attach)
+        p0, p1, p2 = shapes(key, n_modes, r)
         basis[f"{key}0"], basis[f"{key}1"], basis[f"{key}2"] = p0, p1, p2
-        basis[f"{key}1_root"] = bending_basis(n_modes, np.array([0.0]), length, hinged, attach)[1][
-            :, 0
-        ]
+        basis[f"{key}1_root"] = shapes(key, n_modes, np.array([frames[key][0]]))[1][:, 0]
     basis["t0"], basis["t1"] = torsion_basis(settings.n_torsion, r - root, length)
+    _add_root_terms(basis, restraint, r.size)
 
     def lag_shape(rr):
-        return bending_basis(settings.n_lag, rr - root, length, hinged, attach)[0]
+        return shapes("v", settings.n_lag, rr)[0]
 
     # g_lag[j, n] = int_{x_n}^R m Psi_j dx + sum_k m_k Psi_j(x_k) [x_k > x_n]  (Gauss nodes only)
     g = np.zeros((basis["v0"].shape[0], r.size))
@@ -609,20 +656,18 @@ def build_beam(
     basis["g_lag"] = g
 
     # h[j, k, n] = int_root^{x_n} Psi_j' Psi_k' dx  (every node: the point masses need u_dot too)
-    for key, n_modes in (("lag", settings.n_lag), ("flap", settings.n_flap)):
-        nf = n_modes + int(hinged) + len(attach)
+    for key, kind, n_modes in (("lag", "v", settings.n_lag), ("flap", "w", settings.n_flap)):
+        nf = basis[f"{kind}0"].shape[0]
         h = np.zeros((nf, nf, r.size))
         for n, x in enumerate(r):
             qx = gauss_segments(
                 np.concatenate([[root, x], breaks[breaks < x]]), settings.points_per_segment
             )
-            d1 = bending_basis(n_modes, qx.r - root, length, hinged, attach)[1]
+            d1 = shapes(kind, n_modes, qx.r)[1]
             h[:, :, n] = (d1 * qx.weight) @ d1.T
         basis[f"h_{key}"] = h
 
-    springs = (0.0, 0.0)
-    if hinged:
-        springs = (rotor.rotor.root.lag_spring, rotor.rotor.root.flap_spring)
+    springs = (restraint.lag_spring, restraint.flap_spring)
 
     # Active SMA tie rods: end couples (point terms at the anchors) and the compression
     # of the section between them (it lowers the tension in the geometric stiffness).
@@ -636,8 +681,8 @@ def build_beam(
                 force=act.tension,
                 offset=act.offset,
                 twist=sec("twist", np.array([ra, rb])),
-                lag_slope=bending_basis(settings.n_lag, ends, length, hinged, attach)[1],
-                flap_slope=bending_basis(settings.n_flap, ends, length, hinged, attach)[1],
+                lag_slope=shapes("v", settings.n_lag, ends + root)[1],
+                flap_slope=shapes("w", settings.n_flap, ends + root)[1],
             )
         )
         compression += act.tension * np.where((r >= ra) & (r <= rb), weight, 0.0)
@@ -655,11 +700,23 @@ def build_beam(
         basis=basis,
         n_lag=basis["v0"].shape[0],
         n_flap=basis["w0"].shape[0],
-        n_torsion=settings.n_torsion,
+        n_torsion=basis["t0"].shape[0],
         root_springs=springs,
         actuators=tuple(actuators),
         attachments=attach,
+        restraint=restraint,
     )
+
+
+def _add_root_terms(basis: dict, restraint: RootRestraint, n_nodes: int) -> None:
+    """Add the pitch link's rigid root pitch and the delta3 function to ``basis`` (in place)."""
+    basis["t0"], basis["t1"] = with_root_pitch(basis["t0"], basis["t1"], restraint)
+    basis["t0_root"] = np.zeros(basis["t0"].shape[0])  # phi(root): elastic functions vanish
+    if restraint.pitch_link_stiffness is not None:
+        basis["t0_root"][0] = 1.0
+    pitch_flap = pitch_flap_function(basis["w1_root"], n_nodes, restraint)
+    if pitch_flap is not None:
+        basis["pitch_flap"] = pitch_flap
 
 
 def _breaks(rotor, sec, root, tip, max_fraction, extra=()) -> np.ndarray:
