@@ -34,7 +34,9 @@ def _articulated(precone_deg, cg_offset=0.005):
         f'kind = "hinge"\nflap_spring = {FLAP_SPRING}\nlag_spring = {LAG_SPRING}',
     )
     text = text.replace("precone_deg = 2.5", f"precone_deg = {precone_deg}")
-    text = text.replace("[0.0,     0.0,     0.005,   0.005]", f"[0.0, 0.0, {cg_offset}, {cg_offset}]")
+    text = text.replace(
+        "[0.0,     0.0,     0.005,   0.005]", f"[0.0, 0.0, {cg_offset}, {cg_offset}]"
+    )
     assert 'kind = "hinge"' in text
     return loads_rotor(text)
 
@@ -70,3 +72,58 @@ def test_summed_hinge_moments_equal_the_spring_moments(precone_deg, cg_offset, m
         scale = np.abs(hk).max()
         assert scale > 50.0  # N m: the springs carry real moments here
         assert np.abs(hs - hk).max() < 0.01 * scale, (hs[:5], hk[:5])
+
+
+LAG_DAMPER = 3.0e3  # N m s/rad
+
+
+def test_separate_hinges_with_a_lag_damper_pass_spring_and_damper_moments():
+    # Flap hinge at 0.05R, lag hinge at 0.09R, a viscous lag damper: the flap moment of
+    # the whole blade about the flap hinge is -K_beta beta, and the lag moment about the
+    # lag hinge of the blade outboard of it (the part the lag hinge carries) is
+    # K_zeta zeta + C_zeta zeta_dot, zeta = v'(e_l) (same source: the moment balance of
+    # the blade outboard of each hinge).
+    text = (
+        'extends = "bo105-baseline"\nname = "hinges"\n[rotor]\nprecone_deg = 2.5\n'
+        f'root = {{ kind = "hinge", offset = 0.05, lag_offset = 0.09, flap_spring = {FLAP_SPRING},'
+        f" lag_spring = {LAG_SPRING}, lag_damper = {LAG_DAMPER} }}\n"
+    )
+    rotor = loads_rotor(text)
+    tr = trim(
+        rotor,
+        FlightCondition(advance_ratio=0.25, shaft_tilt_deg=4.0),
+        WindTunnelTrim(thrust=20000.0, roll_moment=0.0, pitch_moment=0.0),
+        structure=StructureSettings(n_flap=4, n_lag=4, n_torsion=3),
+        settings=TrimSettings(harmonics=6),
+    )
+    model = tr.model
+    psi = tr.hb.basis.psi
+    q, qd, qdd = tr.hb.samples(model.omega)
+    op = tr.operating_point()
+    b, sl = model.beam.basis, model.beam.slices
+    e_flap, e_lag = rotor.root_offset_m, rotor.lag_hinge_offset_m
+    assert e_lag - e_flap == pytest.approx(0.04 * rotor.rotor.radius)
+    slope_lag = q[:, sl["lag"]] @ b["v1_root"]
+    rate_lag = qd[:, sl["lag"]] @ b["v1_root"]
+    slope_flap = q[:, sl["flap"]] @ b["w1_root"]
+    m_flap = model.root_loads(q, qd, qdd, psi, op)[:, 4]
+    # Lag moment about the lag hinge: nodal moments about the flap hinge (rotating shaft
+    # axes) turned to the preconed normal, less the lead force times the hinge spacing.
+    dens = model._load_density(model.beam._kinematics(q, qd, qdd), psi, op)
+    outboard = model.beam.r > e_lag
+    beta = model.beam.precone
+    m_lag_nodes = np.cos(beta) * dens[..., 5] - np.sin(beta) * dens[..., 3]
+    m_lag = (m_lag_nodes - (e_lag - e_flap) * dens[..., 1])[:, outboard].sum(axis=-1)
+    h = tr.settings.harmonics
+    damper = LAG_DAMPER * rate_lag
+    cases = (
+        (m_flap, -FLAP_SPRING * slope_flap),
+        (m_lag, LAG_SPRING * slope_lag + damper),
+    )
+    for summed, hinge in cases:
+        hs, hk = harmonics(summed, h), harmonics(hinge, h)
+        scale = np.abs(hk).max()
+        assert scale > 50.0  # N m
+        assert np.abs(hs - hk).max() < 0.01 * scale, (hs[:5], hk[:5])
+    # The damper carries a real share of the lag moment (so dropping it would show).
+    assert np.abs(harmonics(damper, h)).max() > 0.1 * np.abs(harmonics(m_lag, h)).max()

@@ -24,9 +24,14 @@ def uniform_beam(
     precone_deg=0.0,
     cg=0.0,
     twist_deg=0.0,
+    root_options=None,
 ):
-    """Build a uniform blade of length LENGTH from a hub of radius ``hub`` (m)."""
+    """Build a uniform blade of length LENGTH from a hub of radius ``hub`` (m).
+
+    ``root_options``: further keys of the root table (hinge springs, dampers, ...).
+    """
     radius = hub + LENGTH
+    extra = "".join(f", {k} = {v}" for k, v in (root_options or {}).items())
     masses = ""
     if tip_mass:
         masses = f'[[point_masses]]\nname = "tip"\nposition = {radius}\nmass = {tip_mass}\n'
@@ -38,7 +43,7 @@ number_of_blades = 3
 radius = {radius}
 rotor_speed = {omega}
 precone_deg = {precone_deg}
-root = {{ kind = "{root}", offset = {hub} }}
+root = {{ kind = "{root}", offset = {hub}{extra} }}
 [atmosphere]
 speed_of_sound = 400.0
 [blade]
