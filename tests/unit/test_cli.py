@@ -200,3 +200,28 @@ def test_stability_with_dynamic_inflow_cli(capsys):
                 "pitt-peters",
             ]
         )
+
+
+def test_articulated_example_trims_and_is_stable_from_the_cli(capsys):
+    # The bundled articulated rotor (separate hinges, lag damper, pitch link, delta3):
+    # trimmed in forward flight, then its stability in hover (Floquet) and at mu = 0.2
+    # (multiblade coordinates), default discretization.
+    flight = ["--mu", "0.2", "--shaft-deg", "4", "--thrust", "25000", "--json"]
+    assert main(["trim", "articulated-example", *flight]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["thrust_N"] == pytest.approx(25000.0, rel=1e-6)
+    assert data["residual_norm"] < 1e-8
+    assert (
+        main(["stability", "articulated-example", "--mu", "0", "--thrust", "25000", "--json"]) == 0
+    )
+    hover = json.loads(capsys.readouterr().out)
+    assert hover["time_invariant"]
+    lag1 = next(m for m in hover["modes"] if (m["label"], m["order"]) == ("lag", 1))
+    # The damper's 12 % of critical (in vacuum) plus a little aerodynamic damping; the
+    # undamped blade would have about 1 %.
+    assert 0.12 < lag1["damping_ratio"] < 0.16
+    assert lag1["frequency_per_rev"] == pytest.approx(0.36, abs=0.01)
+    assert main(["stability", "articulated-example", *flight, "--method", "mbc"]) == 0
+    fwd = json.loads(capsys.readouterr().out)
+    low = [m for m in fwd["modes"] if m["frequency_per_rev"] < 6]
+    assert low and all(m["real_part_per_s"] < 0 for m in low)
