@@ -26,8 +26,17 @@ from functools import cached_property
 
 import numpy as np
 
-from ..definition import HingeRoot, RotorDefinition
+from ..definition import RotorDefinition
 from .fem import bending_modes, torsion_modes
+from .hub import (
+    RootRestraint,
+    bending_frames,
+    hub_bending_basis,
+    pitch_flap_function,
+    root_matrices,
+    root_restraint,
+    with_root_pitch,
+)
 from .linearize import inputs_read
 from .quadrature import gauss_segments, running_integral
 from .sections import section_fields
@@ -45,7 +54,8 @@ class StructureSettings:
     ----------
     n_flap, n_lag, n_torsion : int
         Number of cantilever bending modes for flap and lag, and of torsion modes.
-        A hinged root adds one rigid rotation to each bending set.
+        A hinged root adds one rigid rotation to each bending set, a flexible pitch
+        link one rigid root pitch to the torsion set.
     points_per_segment : int
         Gauss points between consecutive property breaks.
     max_segment_fraction : float
@@ -160,6 +170,7 @@ class BeamModel:
     actuators: tuple = ()
     attachments: tuple = ()
     shapes: dict | None = None
+    restraint: RootRestraint = RootRestraint()
 
     # --- layout -----------------------------------------------------------------------
     @property
@@ -213,7 +224,11 @@ class BeamModel:
         r = np.concatenate(out, axis=-1)
         for act in self.actuators:
             r = r - act.generalized_force(theta_c, self.n_lag, self.n_flap, self.n_torsion)
-        return r + q @ self._root_spring_matrix if self._root_spring_matrix is not None else r
+        if self._root_spring_matrix is not None:
+            r = r + q @ self._root_spring_matrix
+        if self._root_damping_matrix is not None:  # lag damper, linear in the rates
+            r = r + qd @ self._root_damping_matrix
+        return r
 
     def jacobians(
         self,
@@ -269,6 +284,8 @@ class BeamModel:
             out[x] = J
         if self._root_spring_matrix is not None and "q" in out:
             out["q"] = out["q"] + self._root_spring_matrix.T
+        if self._root_damping_matrix is not None and "qd" in out:
+            out["qd"] = out["qd"] + self._root_damping_matrix.T
         return out
 
     # --- pieces of the residual ---------------------------------------------------------
@@ -290,7 +307,7 @@ class BeamModel:
             _quadratic(Vd, hl, Vd) + _quadratic(V, hl, Vdd)
             + _quadratic(Wd, hf, Wd) + _quadratic(W, hf, Wdd)
         )  # fmt: skip
-        return {
+        z = {
             "v": V @ b["v0"],
             "w": W @ b["w0"],  # enters no residual term; used by load summation
             "v1": V @ b["v1"],
@@ -313,6 +330,10 @@ class BeamModel:
             "wdd": Wdd @ b["w0"],
             "phidd": Pdd @ b["t0"],
         }
+        if "pitch_flap" in b:  # delta3: root pitch -tan(delta_3) beta and its rates
+            pf = b["pitch_flap"]
+            z.update(pitch_flap=W @ pf, pitch_flap_d=Wd @ pf, pitch_flap_dd=Wdd @ pf)
+        return z
 
     def inertial_loads(self, z, ang, angd, angdd, om=None) -> dict:
         """D'Alembert load densities of the sections, times the node weights.
@@ -412,20 +433,29 @@ class BeamModel:
     def total_pitch(self, z, pitch):
         """Section pitch ``Theta = theta_c + theta_tw + phi`` (rad) and its rates at the nodes.
 
-        ``pitch`` is ``(theta_c, theta_c_dot, theta_c_ddot)``, each scalar or (...,).
+        ``pitch`` is ``(theta_c, theta_c_dot, theta_c_ddot)``, each scalar or (...,).  With
+        pitch-flap coupling the root pitch is ``theta_c - tan(delta_3) beta``
+        (:mod:`rotorlab.structure.hub`).
         """
         th, thd, thdd = (np.asarray(p)[..., None] for p in pitch)
+        if "pitch_flap" in z:  # kinematic pitch-flap coupling (delta3) of a hinged root
+            th = th + z["pitch_flap"]
+            thd = thd + z["pitch_flap_d"]
+            thdd = thdd + z["pitch_flap_dd"]
         return self.fields["twist"] + th + z["phi"], thd + z["phid"], thdd + z["phidd"]
 
     @cached_property
     def _outputs(self) -> dict:
         """Test-function basis of each nodal force, per coordinate group."""
         b = self.basis
-        return {
+        out = {
             "lag": [("f_v", b["v0"]), ("f_v1", b["v1"]), ("f_v2", b["v2"])],
             "flap": [("f_w", b["w0"]), ("f_w1", b["w1"]), ("f_w2", b["w2"])],
             "torsion": [("f_p", b["t0"]), ("f_p1", b["t1"])],
         }
+        if "pitch_flap" in b:  # the pitching moment's work through delta theta = -tan(d3) d beta
+            out["flap"].append(("f_p", b["pitch_flap"]))
+        return out
 
     @cached_property
     def _embedded(self) -> dict:
@@ -437,7 +467,7 @@ class BeamModel:
             e[sl[group]] = mat
             return e
 
-        return {
+        out = {
             "q": {
                 "v": embed("lag", b["v0"]),
                 "w": embed("flap", b["w0"]),
@@ -463,6 +493,10 @@ class BeamModel:
                 "phidd": embed("torsion", b["t0"]),
             },
         }
+        if "pitch_flap" in b:
+            e = embed("flap", b["pitch_flap"])
+            out["q"]["pitch_flap"], out["qd"]["pitch_flap_d"], out["qdd"]["pitch_flap_dd"] = e, e, e
+        return out
 
     def radial_inertia_beyond_tension(self, z, ang, angd, om=None):
         """Second-order radial D'Alembert force the tension leaves out (N per node).
@@ -508,16 +542,18 @@ class BeamModel:
         }
 
     @cached_property
+    def _root_matrices(self):
+        return root_matrices(self.restraint, self.basis, self.slices, self.n_dof)
+
+    @property
     def _root_spring_matrix(self):
-        """Hinge-spring stiffness in modal coordinates (None for a cantilever)."""
-        k_lag, k_flap = self.root_springs
-        if not (k_lag or k_flap):
-            return None
-        K = np.zeros((self.n_dof, self.n_dof))
-        sl, b = self.slices, self.basis
-        K[sl["lag"], sl["lag"]] = k_lag * np.outer(b["v1_root"], b["v1_root"])
-        K[sl["flap"], sl["flap"]] = k_flap * np.outer(b["w1_root"], b["w1_root"])
-        return K
+        """Hinge springs and pitch link in modal coordinates (None without any)."""
+        return self._root_matrices[0]
+
+    @property
+    def _root_damping_matrix(self):
+        """Lag damper in modal coordinates (None without one)."""
+        return self._root_matrices[1]
 
 
 def build_beam(
@@ -534,10 +570,12 @@ def build_beam(
     root = rotor.root_offset_m
     tip = rotor.rotor.radius
     length = tip - root
-    hinged = isinstance(rotor.rotor.root, HingeRoot)
+    frames = bending_frames(rotor)
+    restraint = root_restraint(rotor)
     pm_r = np.array([rotor.to_m(p.position) for p in rotor.point_masses])
     pm_m = np.array([p.mass for p in rotor.point_masses])
 
+    extra_breaks = (*extra_breaks, rotor.lag_hinge_offset_m)  # the lag functions' kink
     breaks = _breaks(rotor, sec, root, tip, settings.max_segment_fraction, extra_breaks)
     quad = gauss_segments(breaks, settings.points_per_segment)
     rg, wg = quad.r, quad.weight
@@ -583,13 +621,14 @@ def build_beam(
     attach = tuple(
         (rotor.to_m(a.start) - root, rotor.to_m(a.end) - root) for a in rotor.active_sma_actuators
     )
-    shapes = _shape_functions(rotor, settings, sec, breaks, attach, tension_unit_at)
+    shapes = _shape_functions(rotor, settings, sec, breaks, attach, tension_unit_at, restraint)
     basis = {}
     for key, kind in (("v", "lag"), ("w", "flap")):
         fn = shapes[kind]
         basis[f"{key}0"], basis[f"{key}1"], basis[f"{key}2"] = (fn(r - root, d) for d in range(3))
-        basis[f"{key}1_root"] = fn(np.array([0.0]), 1)[:, 0]
+        basis[f"{key}1_root"] = fn(np.array([frames[key][0] - root]), 1)[:, 0]  # at the hinge
     basis["t0"], basis["t1"] = shapes["torsion"](r - root, 0), shapes["torsion"](r - root, 1)
+    _add_root_terms(basis, shapes, restraint, r.size)
 
     # g_lag[j, n] = int_{x_n}^R m Psi_j dx + sum_k m_k Psi_j(x_k) [x_k > x_n]  (Gauss nodes only)
     lag = shapes["lag"]
@@ -614,9 +653,7 @@ def build_beam(
 
         basis[f"h_{kind}"] = running_integral(slopes_squared, r, breaks)
 
-    springs = (0.0, 0.0)
-    if hinged:
-        springs = (rotor.rotor.root.lag_spring, rotor.rotor.root.flap_spring)
+    springs = (restraint.lag_spring, restraint.flap_spring)
 
     # Active SMA tie rods: end couples (point terms at the anchors) and the compression
     # of the section between them (it lowers the tension in the geometric stiffness).
@@ -649,70 +686,108 @@ def build_beam(
         basis=basis,
         n_lag=basis["v0"].shape[0],
         n_flap=basis["w0"].shape[0],
-        n_torsion=settings.n_torsion,
+        n_torsion=basis["t0"].shape[0],
         root_springs=springs,
         actuators=tuple(actuators),
         attachments=attach,
         shapes=shapes,
+        restraint=restraint,
     )
 
 
-def _shape_functions(rotor, settings, sec, breaks, attach, tension_unit_at) -> dict:
+def _add_root_terms(basis: dict, shapes: dict, restraint: RootRestraint, n_nodes: int) -> None:
+    """Add the root twist of the torsion functions and the delta3 function to ``basis``."""
+    basis["t0_root"] = shapes["torsion"](np.array([0.0]), 0)[:, 0]  # 1 for the root pitch
+    pitch_flap = pitch_flap_function(basis["w1_root"], n_nodes, restraint)
+    if pitch_flap is not None:
+        basis["pitch_flap"] = pitch_flap
+
+
+def _shape_functions(rotor, settings, sec, breaks, attach, tension_unit_at, restraint) -> dict:
     """Galerkin shape functions per group: ``fn(s, k)`` -> (n_functions, n) ``d^k/ds^k``.
 
-    ``s`` is the distance from the root (m).  ``"blade-modes"``: the blade's own modes
+    ``s`` is the distance from the blade root (m).  ``"blade-modes"``: the blade's own modes
     (:mod:`rotorlab.structure.fem`), one p-element per quadrature segment, so the basis is a
     polynomial inside every segment and the Galerkin integrals stay exact;
-    ``"uniform-cantilever"``: the modes of a uniform cantilever (:mod:`.shapes`).  A hinged
-    root prepends the rigid rotation ``s / L`` to each bending set (the hinged blade's modes
-    are that plus the modes of the blade clamped at the hinge, and the rigid blade stays
-    exactly representable with no elastic function), and each active SMA rod appends its
-    attachment function to both bending sets.
+    ``"uniform-cantilever"``: the modes of a uniform cantilever (:mod:`.shapes`).  Each
+    bending set starts at its hinge or the clamp (:func:`.hub.bending_frames`; zero inboard
+    of it); a hinge prepends the rigid rotation about it (the hinged blade's modes are that
+    plus the modes of the blade clamped at the hinge, and a blade with no elastic function
+    stays exactly rigid).  Each active SMA rod appends its attachment function to both
+    bending sets; a flexible pitch link prepends the rigid root pitch to the torsion set.
     """
     root, tip = rotor.root_offset_m, rotor.rotor.radius
     length = tip - root
-    hinged = isinstance(rotor.rotor.root, HingeRoot)
-    n_lag, n_flap, n_tor = settings.n_lag, settings.n_flap, settings.n_torsion
+    frames = bending_frames(rotor)
+    counts = {"v": settings.n_lag, "w": settings.n_flap}
+    n_tor = settings.n_torsion
+
+    def with_pitch(fn):
+        def torsion(s, k):
+            t = fn(s, 0), fn(s, 1)
+            return with_root_pitch(*t, restraint)[k]
+
+        return torsion
+
     if settings.shape_functions == "uniform-cantilever":
+
+        def uniform(key):
+            return lambda s, k: hub_bending_basis(
+                counts[key], np.asarray(s) + root, frames[key], tip, root, attach
+            )[k]
+
         return {
-            "lag": lambda s, k: bending_basis(n_lag, s, length, hinged, attach)[k],
-            "flap": lambda s, k: bending_basis(n_flap, s, length, hinged, attach)[k],
-            "torsion": lambda s, k: torsion_basis(n_tor, s, length)[k],
+            "lag": uniform("v"),
+            "flap": uniform("w"),
+            "torsion": with_pitch(lambda s, k: torsion_basis(n_tor, s, length)[k]),
         }
-    mesh = np.asarray(breaks, dtype=float) - root
+    breaks = np.asarray(breaks, dtype=float)
     deg = settings.element_degree
     om2 = rotor.rotor.rotor_speed**2 if settings.rotating_modes else 0.0
     pm = rotor.point_masses
 
-    def field(name):
-        return lambda s: sec(name, s + root)
+    def tension(x):  # x: m from the rotation axis
+        return om2 * tension_unit_at(x)
 
-    def tension(s):
-        return om2 * tension_unit_at(s + root)
-
-    modes = {
-        kind: bending_modes(
-            mesh,
-            field(stiffness),
-            field("mass_per_length"),
-            n,
-            tension=tension if om2 else None,
-            softening=om2 if kind == "lag" else 0.0,
-            point_masses=[(rotor.to_m(p.position) - root, p.mass) for p in pm],
+    def bending(key, stiffness):
+        start, rigid = frames[key]
+        span = tip - start
+        own = bending_modes(
+            breaks[breaks >= start] - start,
+            lambda x: sec(stiffness, x + start),
+            lambda x: sec("mass_per_length", x + start),
+            counts[key],
+            tension=(lambda x: tension(x + start)) if om2 else None,
+            softening=om2 if key == "v" else 0.0,
+            point_masses=[
+                (rotor.to_m(p.position) - start, p.mass)
+                for p in pm
+                if rotor.to_m(p.position) > start
+            ],
             degree=deg,
         )
-        for kind, stiffness, n in (
-            ("lag", "lag_stiffness", n_lag),
-            ("flap", "flap_stiffness", n_flap),
-        )
-    }
+        shift = start - root
+
+        def fn(s, k):
+            s = np.asarray(s, dtype=float)
+            x = s - shift
+            outboard = x >= 0
+            rows = [np.where(outboard, own(np.maximum(x, 0.0), k), 0.0)]
+            if rigid:
+                line = (x / span, np.full_like(x, 1 / span), np.zeros_like(x))[k]
+                rows.insert(0, np.where(outboard, line, 0.0)[None])
+            if attach:
+                rows.append(bending_basis(0, s, length, False, attach)[k])
+            return np.concatenate(rows)
+
+        return fn
 
     def inertia(s):
         r = s + root
         return sec("mass_per_length", r) * (sec("km1", r) ** 2 + sec("km2", r) ** 2)
 
     def trapeze(s):
-        return tension(s) * sec("ka", s + root) ** 2
+        return tension(s + root) * sec("ka", s + root) ** 2
 
     def propeller(s):
         # Omega^2 (I_yy - I_zz) cos 2 theta_tw: the propeller moment's stiffness at zero pitch.
@@ -720,9 +795,9 @@ def _shape_functions(rotor, settings, sec, breaks, attach, tension_unit_at) -> d
         spread = sec("km2", r) ** 2 - sec("km1", r) ** 2
         return om2 * sec("mass_per_length", r) * spread * np.cos(2 * sec("twist", r))
 
-    modes["torsion"] = torsion_modes(
-        mesh,
-        field("torsional_stiffness"),
+    torsion = torsion_modes(
+        breaks - root,
+        lambda s: sec("torsional_stiffness", s + root),
         inertia,
         n_tor,
         point_inertias=[
@@ -732,22 +807,11 @@ def _shape_functions(rotor, settings, sec, breaks, attach, tension_unit_at) -> d
         potential=(trapeze, propeller) if om2 else None,
         degree=deg,
     )
-
-    def bending(kind):
-        own = modes[kind]
-
-        def fn(s, k):
-            extra = bending_basis(0, s, length, hinged, attach)[k]  # rigid, attachments
-            rows = [own(s, k)]
-            if hinged:
-                rows.insert(0, extra[:1])
-                extra = extra[1:]
-            return np.concatenate([*rows, extra])
-
-        return fn
-
-    return {"lag": bending("lag"), "flap": bending("flap"), "torsion": modes["torsion"]}
-
+    return {
+        "lag": bending("v", "lag_stiffness"),
+        "flap": bending("w", "flap_stiffness"),
+        "torsion": with_pitch(torsion),
+    }
 
 def _breaks(rotor, sec, root, tip, max_fraction, extra=()) -> np.ndarray:
     """Quadrature breaks: root, tip, property stations, device zone ends, point masses."""
