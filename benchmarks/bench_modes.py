@@ -50,6 +50,9 @@ def run(rotor_name="bo105-baseline", repeat=15, element_size=1 / 80, band_width=
     def rotorlab():
         return [m.frequency_hz for m in rotating_modes(rotor).modes[: ref.N_FREQUENCIES]]
 
+    def rotorlab_from_file():  # the user's path: read and validate the TOML, then solve
+        return [m.frequency_hz for m in rotating_modes(load_rotor(rotor_name)).modes[:6]]
+
     with tempfile.TemporaryDirectory() as tmp:
         width = band_width if rotor.point_masses else None
         bmi = ref.write_deck(rotor, Path(tmp), element_size, width)
@@ -60,10 +63,14 @@ def run(rotor_name="bo105-baseline", repeat=15, element_size=1 / 80, band_width=
                 res = RotatingBlade(bmi).run(n_modes=ref.N_FREQUENCIES + 6, check_model=False)
             return [float(f) for f in res.frequencies[: ref.N_FREQUENCIES]]
 
-        best = {"rotorlab": np.inf, "pybmodes": np.inf}
+        best = {"rotorlab": np.inf, "pybmodes": np.inf, "rotorlab_from_file": np.inf}
         out = {}
         for _ in range(repeat):
-            for name, fn in (("rotorlab", rotorlab), ("pybmodes", pybmodes)):
+            for name, fn in (
+                ("rotorlab", rotorlab),
+                ("pybmodes", pybmodes),
+                ("rotorlab_from_file", rotorlab_from_file),
+            ):
                 if name == "pybmodes" and RotatingBlade is None:
                     continue
                 t0 = time.perf_counter()
@@ -74,6 +81,7 @@ def run(rotor_name="bo105-baseline", repeat=15, element_size=1 / 80, band_width=
         "rotor": rotor_name,
         "repeat": repeat,
         "rotorlab_s": best["rotorlab"],
+        "rotorlab_from_file_s": best["rotorlab_from_file"],
         "rotorlab_frequency_hz": out["rotorlab"],
     }
     if RotatingBlade is None:
@@ -104,6 +112,7 @@ def main():
         if key in res:
             freqs = ", ".join(f"{f:.4f}" for f in res[key.replace("_s", "_frequency_hz")])
             print(f"{name:9s} {1e3 * res[key]:8.1f} ms   first six: {freqs} Hz")
+    print(f"rotorlab from the rotor file (full blade, not the variant): {1e3 * res['rotorlab_from_file_s']:.1f} ms")
     if "ratio_pybmodes_over_rotorlab" in res:
         print(
             f"ratio pyBModes / rotorlab: {res['ratio_pybmodes_over_rotorlab']:.1f} "

@@ -478,6 +478,13 @@ def _add_structure_options(p):
     g.add_argument("--n-lag", type=int, default=8, help="lag shape functions (default 8)")
     g.add_argument("--n-torsion", type=int, default=5, help="torsion shape functions (default 5)")
     g.add_argument(
+        "--shape-functions",
+        choices=("blade-modes", "uniform-cantilever"),
+        default="blade-modes",
+        help="Galerkin basis: the blade's own rotating modes by finite elements (default), "
+        "or uniform-cantilever modes (docs/structure.md)",
+    )
+    g.add_argument(
         "--strain-rate-damping",
         type=float,
         default=0.0,
@@ -494,6 +501,7 @@ def _settings(args):
             n_flap=args.n_flap,
             n_lag=args.n_lag,
             n_torsion=args.n_torsion,
+            shape_functions=args.shape_functions,
             strain_rate_damping=args.strain_rate_damping,
         )
     except ValueError as exc:

@@ -56,6 +56,18 @@ def test_modes_json_schema(capsys):
     assert [m["label"] for m in data["modes"][:2]] == ["lag", "flap"]
 
 
+def test_modes_shape_functions_option(capsys):
+    # The uniform-cantilever basis converges from above through the 0.2R stiffness step: its
+    # first lag frequency is about 1.3 % higher than the blade-mode basis's (docs/structure.md).
+    lag = {}
+    for basis in ("blade-modes", "uniform-cantilever"):
+        assert main(["modes", "bo105-smart", "--json", "--shape-functions", basis]) == 0
+        data = json.loads(capsys.readouterr().out)
+        assert data["settings"]["shape_functions"] == basis
+        lag[basis] = data["modes"][0]["frequency_per_rev"]
+    assert lag["uniform-cantilever"] / lag["blade-modes"] == pytest.approx(1.0126, abs=2e-3)
+
+
 def test_modes_at_a_fraction_of_rotor_speed(capsys):
     assert main(["modes", "bo105-smart", "--omega-fraction", "0.5", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["omega_rad_s"] == pytest.approx(22.2)

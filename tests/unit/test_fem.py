@@ -132,5 +132,5 @@ def test_running_integral_is_exact_for_piecewise_polynomials():
 @pytest.mark.parametrize("derivative", [3])
 def test_bending_modes_refuse_derivatives_they_do_not_have(derivative):
     modes = bending_modes(np.linspace(0, L, 3), _const(1.0), _const(1.0), 2)
-    with pytest.raises(ValueError, match="derivatives 0..2"):
+    with pytest.raises(ValueError, match=r"derivatives 0\.\.2"):
         modes(np.array([0.5]), derivative)

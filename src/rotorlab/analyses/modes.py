@@ -113,6 +113,7 @@ class ModesResult:
                 "n_flap": self.settings.n_flap,
                 "n_lag": self.settings.n_lag,
                 "n_torsion": self.settings.n_torsion,
+                "shape_functions": self.settings.shape_functions,
             },
             "modes": [
                 {

@@ -57,7 +57,7 @@ def format_modes(res: ModesResult) -> str:
     s = res.settings
     lines = [
         f"rotating modes of {res.rotor_name} at Omega = {res.omega_rad_s:.3f} rad/s "
-        f"(linearized about the {about}; {s.n_flap} flap, {s.n_lag} lag, {s.n_torsion} torsion shape functions)",
+        f"(linearized about the {about}; {s.n_flap} flap, {s.n_lag} lag, {s.n_torsion} torsion shape functions, {s.shape_functions})",
         f"  {'mode':<11} {'freq [Hz]':>10} {'freq [/rev]':>12} {'lag':>6} {'flap':>6} {'torsion':>8}",
     ]
     for m in res.modes:
