@@ -94,3 +94,10 @@ def test_modes_benchmark_smoke():
         assert res["ratio_pybmodes_over_rotorlab"] > 0
     else:
         assert res["pybmodes"] == "not installed"
+
+
+def test_basis_benchmark_smoke():
+    """Both bases run every stage and the ratios are reported."""
+    res = _load("bench_basis").run(repeat=1)
+    assert set(res["ratio_blade_over_uniform"]) == {"modes", "trim", "floquet"}
+    assert all(r > 0 for r in res["ratio_blade_over_uniform"].values()), res
