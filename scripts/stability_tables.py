@@ -155,12 +155,13 @@ def trend_table():
             frozen = mbc_pair(name, mu, tilt)[0]
             by = {(m.label, m.order): m for m in fl.modes}
             least = next(m for m in fl.modes if m.frequency_per_rev < MAX_FREQUENCY)
-            high = [by["lag", k].real_part_per_s for k in range(4, 9)]
+            # lag 4-8: the lag-named modes above 10/rev (on bo105-smart the one-to-one naming
+            # calls the 50/50 lag 3 / flap 4 pair near 8/rev two flap modes, shifting orders)
+            high = [m.real_part_per_s for m in fl.modes if m.label == "lag" and m.frequency_per_rev > 10]
             freq = [
                 m.frequency_per_rev
-                for k in range(4, 9)
-                for c, m in coordinate_modes(frozen, "lag", k)
-                if c == "collective"
+                for m in frozen.modes
+                if m.label == "lag" and m.mbc == "collective" and m.frequency_per_rev > 10
             ]
             unstable = sum(m.real_part_per_s > 0 for m in fl.modes)
             print(f"| {name} | {mu} | {tilt:g} | {by['lag', 1].real_part_per_s:.3f} | "
