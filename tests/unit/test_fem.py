@@ -134,3 +134,22 @@ def test_bending_modes_refuse_derivatives_they_do_not_have(derivative):
     modes = bending_modes(np.linspace(0, L, 3), _const(1.0), _const(1.0), 2)
     with pytest.raises(ValueError, match=r"derivatives 0\.\.2"):
         modes(np.array([0.5]), derivative)
+
+
+def test_a_spurious_break_next_to_a_real_one_changes_nothing():
+    # A break a rounding step (or a micrometre) from another one, e.g. a tip-loss radius
+    # next to a point mass, must not make the blade-mode basis singular: frequencies stay
+    # those without it (an element 1e-15 m long once gave modes at 0.001/rev).
+    from rotorlab.analyses.modes import rotating_modes
+    from rotorlab.definition import load_rotor
+    from rotorlab.structure.beam import build_beam
+
+    rotor = load_rotor("bo105-smart")
+    x = 0.2 * rotor.rotor.radius
+    ref = [m.frequency_hz for m in rotating_modes(build_beam(rotor)).modes[:8]]
+    for gap in (1e-3, 1e-6, 1e-15):
+        got = [
+            m.frequency_hz
+            for m in rotating_modes(build_beam(rotor, extra_breaks=(x + gap,))).modes[:8]
+        ]
+        np.testing.assert_allclose(got, ref, rtol=1e-9)

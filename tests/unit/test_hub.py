@@ -186,3 +186,14 @@ def test_bad_root_options_name_the_field(root, field):
     with pytest.raises(DefinitionError) as err:
         _hub(root)
     assert field in str(err.value)
+
+
+def test_an_sma_rod_inboard_of_the_lag_hinge_is_refused():
+    # The blade between the hinges is rigid in lag: a rod there would bend it.
+    text = (
+        'extends = "bo105-smart"\nname = "hub"\n[rotor]\n'
+        'root = { kind = "hinge", offset = 0.05, lag_offset = 0.08 }\n'
+        '[[sma_actuators]]\nname = "sma1"\nstart = 0.06\nend = 0.12\nactive = true\n'
+    )
+    with pytest.raises(DefinitionError, match=r"sma_actuators\[0\]\.start: 0\.06"):
+        loads_rotor(text)

@@ -324,3 +324,12 @@ def _consistency_problems(d: RotorDefinition):
                 msg = inside(f"{group}[{i}].{f}", getattr(it, f))
                 if msg:
                     yield msg
+    if isinstance(d.rotor.root, HingeRoot):
+        lag = d.rotor.root.lag_hinge
+        for i, act in enumerate(d.sma_actuators):
+            # Its couples would bend the blade in lag between the hinges, which is rigid in lag.
+            if act.start < lag:
+                yield (
+                    f"sma_actuators[{i}].start: {act.start} must be at or outboard of the lag "
+                    f"hinge, {lag} {unit} (rotor.root.lag_offset)"
+                )

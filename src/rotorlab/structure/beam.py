@@ -53,7 +53,7 @@ class StructureSettings:
     Attributes
     ----------
     n_flap, n_lag, n_torsion : int
-        Number of cantilever bending modes for flap and lag, and of torsion modes.
+        Number of bending functions for flap and lag, and of torsion functions.
         A hinged root adds one rigid rotation to each bending set, a flexible pitch
         link one rigid root pitch to the torsion set.
     points_per_segment : int
@@ -67,6 +67,17 @@ class StructureSettings:
         mode of frequency ``omega`` gets the damping ratio ``eta omega / 2``; centrifugal
         stiffening is not damped, so a rotating mode gets that times its elastic share
         of the stiffness.  0 (the default, as the seed) is an undamped structure.
+    shape_functions : {"blade-modes", "uniform-cantilever"}
+        Galerkin basis: the blade's own modes by finite elements (default; the seed's
+        method, ``docs/structure.md``) or the modes of a uniform cantilever.
+    rotating_modes : bool
+        Blade modes at the nominal rotor speed (centrifugal stiffening, lag softening,
+        trapeze, propeller moment) instead of non-rotating ones.
+    element_degree : int
+        Polynomial degree of the blade-mode elements, 3..9 (one element per segment).
+    min_element_fraction : float
+        Blade-mode elements shorter than this fraction of the span are merged into a
+        neighbour (a tiny element makes the stiffness matrix singular in double precision).
     """
 
     n_flap: int = 8
@@ -78,11 +89,16 @@ class StructureSettings:
     shape_functions: str = "blade-modes"
     rotating_modes: bool = True
     element_degree: int = 5
+    min_element_fraction: float = 2e-3
 
     def __post_init__(self):
         if self.shape_functions not in SHAPE_FUNCTIONS:
             raise ValueError(
                 f"StructureSettings.shape_functions must be one of {SHAPE_FUNCTIONS}, got {self.shape_functions!r}"
+            )
+        if not 0 < self.min_element_fraction <= 0.05:
+            raise ValueError(
+                f"StructureSettings.min_element_fraction must be in (0, 0.05], got {self.min_element_fraction}"
             )
         if not isinstance(self.element_degree, int) or not 3 <= self.element_degree <= 9:
             raise ValueError(
@@ -753,7 +769,7 @@ def _shape_functions(rotor, settings, sec, breaks, attach, tension_unit_at, rest
         start, rigid = frames[key]
         span = tip - start
         own = bending_modes(
-            breaks[breaks >= start] - start,
+            _element_ends(breaks[breaks >= start] - start, settings.min_element_fraction),
             lambda x: sec(stiffness, x + start),
             lambda x: sec("mass_per_length", x + start),
             counts[key],
@@ -796,7 +812,7 @@ def _shape_functions(rotor, settings, sec, breaks, attach, tension_unit_at, rest
         return om2 * sec("mass_per_length", r) * spread * np.cos(2 * sec("twist", r))
 
     torsion = torsion_modes(
-        breaks - root,
+        _element_ends(breaks - root, settings.min_element_fraction),
         lambda s: sec("torsional_stiffness", s + root),
         inertia,
         n_tor,
@@ -812,6 +828,24 @@ def _shape_functions(rotor, settings, sec, breaks, attach, tension_unit_at, rest
         "flap": bending("w", "flap_stiffness"),
         "torsion": with_pitch(torsion),
     }
+
+def _element_ends(breaks, min_fraction) -> np.ndarray:
+    """Element ends for the blade modes: the breaks, without pieces under ``min_fraction``.
+
+    A break closer than ``min_fraction`` of the span to the previous kept one (or to the
+    tip) is dropped: an element that short makes the stiffness matrix singular in double
+    precision (its stiffness grows like ``1/h^3``), while the property jump it carries
+    moves by less than its length.  Inside every quadrature segment the basis is still one
+    polynomial, so the Galerkin integrals stay kink-free.
+    """
+    span = breaks[-1] - breaks[0]
+    kept = [breaks[0]]
+    for b in breaks[1:-1]:
+        if b - kept[-1] >= min_fraction * span and breaks[-1] - b >= min_fraction * span:
+            kept.append(b)
+    kept.append(breaks[-1])
+    return np.array(kept)
+
 
 def _breaks(rotor, sec, root, tip, max_fraction, extra=()) -> np.ndarray:
     """Quadrature breaks: root, tip, property stations, device zone ends, point masses."""
