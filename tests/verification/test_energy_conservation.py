@@ -60,8 +60,11 @@ THETA_C = 0.15  # rad, held collective: pitch couplings through the cg offsets a
 # 7.0e-7 (1024), 2.2e-8 (2048).  Each tolerance (on the finer run, ``CASES[...]["tol"]``)
 # is 14-80x the integration error and > 1e3x below every broken variant (>= 1.9e-2).
 # Round-off of the assembled Jacobians: ~150 nodes x a few terms each, eps = 2.2e-16 of
-# the largest entry; measured <= 3e-15 (the two quadratures of the Coriolis triangle
-# integral, inner for u_dot and outer for T_c, agree to round-off).  Broken variants: ~1.
+# the largest entry.  About the deflected blade the skew part of C also carries the
+# quadrature truncation of the Coriolis triangle integral (inner for u_dot, outer for
+# T_c): a degree-15 polynomial per segment with the blade-mode basis, which 6 Gauss points
+# do not integrate exactly (measured up to 1.2e-12 on other rotors, 9e-15 with 10 points).
+# Broken variants: ~1.
 SYMMETRY_TOL = 1e-12
 
 _GL_S, _GL_W = np.polynomial.legendre.leggauss(8)
