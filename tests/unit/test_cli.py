@@ -237,3 +237,15 @@ def test_articulated_example_trims_and_is_stable_from_the_cli(capsys):
     fwd = json.loads(capsys.readouterr().out)
     low = [m for m in fwd["modes"] if m["frequency_per_rev"] < 6]
     assert low and all(m["real_part_per_s"] < 0 for m in low)
+
+
+def test_describe_shows_the_hub_of_an_articulated_rotor(capsys):
+    assert main(["describe", "articulated-example", "--json"]) == 0
+    hub = json.loads(capsys.readouterr().out)["hub"]
+    R = 4.912  # the example's hinges at 0.05R (flap) and 0.08R (lag), file in r/R
+    assert hub["flap_hinge_m"] == pytest.approx(0.05 * R) and hub["lag_hinge_m"] == pytest.approx(
+        0.08 * R
+    )
+    assert hub["lag_damping_N_m_s_per_rad"] == 700.0 and hub["delta3_deg"] == pytest.approx(15.0)
+    assert main(["describe", "articulated-example"]) == 0
+    assert "lag at 0.393 m" in capsys.readouterr().out

@@ -17,6 +17,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from ..definition import AnalyticAirfoil, HingeRoot, RotorDefinition
+from ..structure.hub import root_restraint
 from ..structure.quadrature import gauss_segments
 from ..structure.sections import section_fields
 
@@ -63,6 +64,7 @@ class RotorDescription:
     point_masses: list[PointMassSummary] = field(default_factory=list)
     mrf_zones: list[dict] = field(default_factory=list)
     sma_actuators: list[dict] = field(default_factory=list)
+    hub: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
         """Plain JSON-ready dictionary."""
@@ -96,6 +98,17 @@ def describe_rotor(rotor: RotorDefinition) -> RotorDescription:
     lock = rho * slope * chord * R**4 / inertia
     solidity = rotor.rotor.number_of_blades * chord / (np.pi * R)
 
+    restraint = root_restraint(rotor)
+    hub = {
+        "flap_hinge_m": root if isinstance(rotor.rotor.root, HingeRoot) else None,
+        "lag_hinge_m": rotor.lag_hinge_offset_m if isinstance(rotor.rotor.root, HingeRoot) else None,
+        "flap_spring_N_m_per_rad": restraint.flap_spring,
+        "lag_spring_N_m_per_rad": restraint.lag_spring,
+        "lag_damping_N_m_s_per_rad": restraint.lag_damping,
+        "pitch_link_stiffness_N_m_per_rad": restraint.pitch_link_stiffness,
+        "delta3_deg": float(np.degrees(restraint.delta3)),
+    }
+
     return RotorDescription(
         name=rotor.name,
         number_of_blades=rotor.rotor.number_of_blades,
@@ -117,6 +130,7 @@ def describe_rotor(rotor: RotorDefinition) -> RotorDescription:
         solidity=float(solidity),
         reference_chord_m=chord,
         reference_lift_slope_per_rad=float(slope),
+        hub=hub,
         point_masses=[
             PointMassSummary(
                 name=p.name,

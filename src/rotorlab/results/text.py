@@ -28,6 +28,18 @@ def format_description(d: RotorDescription) -> str:
         f"c = {d.reference_chord_m:.3f} m at 0.75R)",
         f"  solidity              {d.solidity:.4f}",
     ]
+    h = d.hub
+    if h.get("flap_hinge_m") is not None:
+        lines.append(
+            f"  hinges                flap at {h['flap_hinge_m']:.3f} m "
+            f"(spring {h['flap_spring_N_m_per_rad']:.4g} N m/rad), lag at {h['lag_hinge_m']:.3f} m "
+            f"(spring {h['lag_spring_N_m_per_rad']:.4g} N m/rad, damper "
+            f"{h['lag_damping_N_m_s_per_rad']:.4g} N m s/rad); delta3 {h['delta3_deg']:.1f} deg"
+        )
+    if h.get("pitch_link_stiffness_N_m_per_rad") is not None:
+        lines.append(
+            f"  pitch link            {h['pitch_link_stiffness_N_m_per_rad']:.4g} N m/rad"
+        )
     if d.point_masses:
         lines.append("  point masses")
         for p in d.point_masses:
