@@ -13,8 +13,8 @@ time over rotorlab's.  Without pyBModes installed only rotorlab's time is report
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
+import sys
 import tempfile
 import time
 import warnings
@@ -29,13 +29,11 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 def _script():
-    """Import ``scripts/structure_reference.py`` (the folder is not a package)."""
-    spec = importlib.util.spec_from_file_location(
-        "structure_reference", REPO / "scripts" / "structure_reference.py"
-    )
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    """Import the reference script (blade variant and pyBModes deck)."""
+    sys.path.insert(0, str(REPO))
+    from scripts import structure_reference
+
+    return structure_reference
 
 
 def run(rotor_name="bo105-baseline", repeat=15, element_size=1 / 80, band_width=0.002):

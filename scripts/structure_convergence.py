@@ -17,7 +17,6 @@ Run: ``python scripts/structure_convergence.py`` (about a minute on two cores).
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import sys
 from pathlib import Path
@@ -31,15 +30,6 @@ from rotorlab.structure.beam import StructureSettings
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 COUNTS = ((4, 4, 3), (6, 6, 4), (8, 8, 5), (12, 12, 8), (16, 16, 10))
-
-
-def _reference_module():
-    spec = importlib.util.spec_from_file_location(
-        "structure_reference", ROOT / "scripts" / "structure_reference.py"
-    )
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def _errors(rotor, want, **kw):
@@ -61,7 +51,8 @@ def _print(title, labels, rows):
 
 def main():
     """Print the convergence tables (errors in %)."""
-    ref_mod = _reference_module()
+    from scripts import structure_reference as ref_mod
+
     data = json.loads(
         (ROOT / "tests" / "verification" / "data" / "structure_reference.json").read_text()
     )

@@ -30,10 +30,8 @@ def _state(beam, seed=0, batch=()):
     return [rng.normal(size=(*batch, n)) * scale * k for k in (1.0, 40.0, 2000.0)]
 
 
-def test_complex_step_jacobians_match_finite_differences(beam):
-    q, qd, qdd = _state(beam)
-    kw = {"theta_c": 0.12, "theta_c_dot": 0.3, "theta_c_ddot": -5.0}
-    J = complex_step_jacobians(beam.residual, q, qd, qdd, **kw)
+def _assert_matches_finite_differences(beam, J, q, qd, qdd, **kw):
+    """Central differences of ``beam.residual`` on every coordinate against ``J``."""
     args = {"q": q, "qd": qd, "qdd": qdd}
     for name in ("q", "qd", "qdd"):
         fd = np.zeros_like(J[name])
@@ -45,8 +43,14 @@ def test_complex_step_jacobians_match_finite_differences(beam):
                 beam.residual(plus["q"], plus["qd"], plus["qdd"], **kw)
                 - beam.residual(minus["q"], minus["qd"], minus["qdd"], **kw)
             ) / (2 * h)
-        scale = np.abs(J[name]).max()
-        np.testing.assert_allclose(J[name], fd, atol=1e-6 * scale, err_msg=name)
+        np.testing.assert_allclose(J[name], fd, atol=1e-6 * np.abs(J[name]).max(), err_msg=name)
+
+
+def test_complex_step_jacobians_match_finite_differences(beam):
+    q, qd, qdd = _state(beam)
+    kw = {"theta_c": 0.12, "theta_c_dot": 0.3, "theta_c_ddot": -5.0}
+    J = complex_step_jacobians(beam.residual, q, qd, qdd, **kw)
+    _assert_matches_finite_differences(beam, J, q, qd, qdd, **kw)
 
 
 def test_assembled_jacobians_equal_modal_complex_step(beam):

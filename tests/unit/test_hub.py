@@ -12,7 +12,7 @@ from rotorlab.model import RotorModel
 from rotorlab.operating_point import OperatingPoint
 from rotorlab.structure.beam import StructureSettings, build_beam
 from rotorlab.structure.linearize import complex_step_jacobians
-from tests.unit.test_beam import _state
+from tests.unit.test_beam import _assert_matches_finite_differences, _state
 
 SMALL = StructureSettings(n_flap=3, n_lag=3, n_torsion=2)
 ELASTOMER = (
@@ -37,22 +37,9 @@ def full():
 
 
 def test_hub_terms_jacobians_match_finite_differences(full):
-    beam = full
-    q, qd, qdd = _state(beam, seed=1)
+    q, qd, qdd = _state(full, seed=1)
     kw = {"theta_c": 0.12, "theta_c_dot": 0.3, "theta_c_ddot": -5.0}
-    J = beam.jacobians(q, qd, qdd, **kw)
-    args = {"q": q, "qd": qd, "qdd": qdd}
-    for name in ("q", "qd", "qdd"):
-        fd = np.zeros_like(J[name])
-        for k in range(beam.n_dof):
-            h = 1e-6 * max(1.0, abs(args[name][k]))
-            plus = {**args, name: args[name] + h * np.eye(beam.n_dof)[k]}
-            minus = {**args, name: args[name] - h * np.eye(beam.n_dof)[k]}
-            fd[:, k] = (
-                beam.residual(plus["q"], plus["qd"], plus["qdd"], **kw)
-                - beam.residual(minus["q"], minus["qd"], minus["qdd"], **kw)
-            ) / (2 * h)
-        np.testing.assert_allclose(J[name], fd, atol=1e-6 * np.abs(J[name]).max(), err_msg=name)
+    _assert_matches_finite_differences(full, full.jacobians(q, qd, qdd, **kw), q, qd, qdd, **kw)
 
 
 def test_hub_terms_assembled_jacobians_equal_modal_complex_step(full):

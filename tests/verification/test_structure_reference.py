@@ -9,30 +9,19 @@ trapeze term ``T k_A^2 phi'`` and no vertical point-mass offset, so the script d
 from the rotor (the JSON lists what it dropped) and the test does the same.
 """
 
-import importlib.util
 import json
 from pathlib import Path
 
 import pytest
+from scripts.structure_reference import reference_variant
 
 from rotorlab.analyses.modes import rotating_modes
 from rotorlab.definition import load_rotor
 from rotorlab.structure.beam import StructureSettings
 
-ROOT = Path(__file__).resolve().parents[2]
 REFERENCE = json.loads((Path(__file__).parent / "data" / "structure_reference.json").read_text())
 #: The project's frequency target against a converged reference.
 TOLERANCE = 1e-3
-
-
-def _script():
-    """Import ``scripts/structure_reference.py`` (the folder is not a package)."""
-    spec = importlib.util.spec_from_file_location(
-        "structure_reference", ROOT / "scripts" / "structure_reference.py"
-    )
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 UNIFORM = pytest.mark.xfail(
@@ -50,7 +39,7 @@ UNIFORM = pytest.mark.xfail(
 @pytest.mark.parametrize("name", sorted(REFERENCE["rotors"]))
 def test_rotating_frequencies_match_pybmodes(name, basis):
     ref = REFERENCE["rotors"][name]
-    rotor, dropped = _script().reference_variant(load_rotor(name))
+    rotor, dropped = reference_variant(load_rotor(name))
     assert dropped == ref["variant"]  # the reference was built for this very problem
     # A converged reference: its own discretization error is far below the tolerance.
     assert ref["change_between_last_two_refinements"] < 1e-5
