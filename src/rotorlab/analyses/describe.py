@@ -106,7 +106,7 @@ def describe_rotor(rotor: RotorDefinition) -> RotorDescription:
         "lag_spring_N_m_per_rad": restraint.lag_spring,
         "lag_damping_N_m_s_per_rad": restraint.lag_damping,
         "pitch_link_stiffness_N_m_per_rad": restraint.pitch_link_stiffness,
-        "delta3_deg": float(np.degrees(restraint.delta3)),
+        "delta3_deg": getattr(rotor.rotor.root, "delta3_deg", 0.0),
     }
 
     return RotorDescription(
