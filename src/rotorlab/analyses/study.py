@@ -3,7 +3,8 @@
 A forward-flight study runs one task per rotor x flight: the linear-inflow trim, its tip
 deflections, N/rev hub loads and lowest dampings, then (if asked) the free-wake trim
 started from it, with the same outputs.  Tasks run in worker processes (``workers``,
-default: the machine's cores), each numba kernel on one thread so the processes do not
+default: the machine's cores), each with BLAS on one thread and numba on
+``cores // workers`` (``rotorlab.threads.limit_worker_threads``) so the processes do not
 compete.  The result is a plain JSON-ready dict (``results.json``): every number with
 its unit in its name.
 """
@@ -213,10 +214,11 @@ def hover_morphing_task(task: dict) -> list[dict]:
     return [d]
 
 
-def _init_worker():
-    import numba
+def _init_worker(numba_threads: int = 1):
+    """Set up a study worker process: its thread limits (workers x threads <= cores)."""
+    from ..threads import limit_worker_threads
 
-    numba.set_num_threads(1)
+    limit_worker_threads(numba_threads)
 
 
 def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None) -> dict:
@@ -254,13 +256,19 @@ def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None
     _say(f"study {study.name}: {len(tasks)} tasks on {workers} worker(s)", t0)
     results: list = [None] * len(tasks)
     if workers == 1:
-        for i, task in enumerate(tasks):
-            results[i] = fn(task)
+        from ..threads import single_blas_thread
+
+        with single_blas_thread():  # dense problems of a few hundred unknowns
+            for i, task in enumerate(tasks):
+                results[i] = fn(task)
     else:
         import multiprocessing
 
+        from ..threads import threads_per_worker
+
         ctx = multiprocessing.get_context("spawn")  # numba's threads do not survive fork
-        with ProcessPoolExecutor(workers, mp_context=ctx, initializer=_init_worker) as pool:
+        init = {"initializer": _init_worker, "initargs": (threads_per_worker(workers),)}
+        with ProcessPoolExecutor(workers, mp_context=ctx, **init) as pool:
             futures = {pool.submit(fn, task): i for i, task in enumerate(tasks)}
             for done, fut in enumerate(as_completed(futures), 1):
                 results[futures[fut]] = fut.result()

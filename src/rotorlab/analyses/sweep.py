@@ -127,15 +127,14 @@ def evaluate_case(sweep_json: str, base_dir: str, params: dict) -> dict:
     ``least_damping_per_s`` / ``least_damped_mode`` (Floquet, modes below
     ``max_frequency_per_rev``).
     """
-    import numba
-
     from ..definition import load_rotor, rotor_from_dict
     from ..definition.flight import FlightCondition
+    from ..threads import limit_worker_threads
     from .morph import morph
     from .stability import stability
     from .trim import TrimSettings, trim
 
-    numba.set_num_threads(1)
+    limit_worker_threads(1)  # one of a cluster's single-threaded workers
     sweep = SweepDefinition.model_validate_json(sweep_json)
     base = load_rotor(sweep.rotor, relative_to=Path(base_dir))
     expanded = expand_tied(sweep, params)
