@@ -99,3 +99,29 @@ def test_kernel_equals_numpy_reference(core):
 def test_nonpositive_core_radius_is_refused():
     with pytest.raises(ValueError, match="core_radius"):
         induced_velocity([[0, 1, 0]], [[0, 0, 0]], [[1, 0, 0]], [1.0], [0.0])
+
+
+@pytest.mark.parametrize("core", [VatistasCore(2), VatistasCore(3), LambOseenCore()])
+def test_serial_and_parallel_kernels_agree(core):
+    # The serial kernel (calls below PARALLEL_MIN_INTERACTIONS, one-thread workers) and the
+    # parallel one on two threads sum each target's segments in the same order.
+    import numba
+
+    rng = np.random.default_rng(5)
+    targets = rng.normal(size=(403, 3))
+    a = rng.normal(size=(229, 3))
+    b = a + 0.2 * rng.normal(size=(229, 3))
+    gamma = rng.normal(size=229)
+    rc = rng.uniform(0.01, 0.1, size=229)
+    saved = numba.get_num_threads()
+    numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
+    try:
+        vp = induced_velocity(targets, a, b, gamma, rc, core, parallel=True)
+    finally:
+        numba.set_num_threads(saved)
+    vs = induced_velocity(targets, a, b, gamma, rc, core, parallel=False)
+    np.testing.assert_allclose(vp, vs, rtol=0, atol=1e-12 * np.abs(vs).max())
+    # and the default picks one of them
+    np.testing.assert_allclose(
+        induced_velocity(targets, a, b, gamma, rc, core), vs, rtol=0, atol=1e-12 * np.abs(vs).max()
+    )

@@ -14,9 +14,14 @@ and with the perpendicular distance ``h = |r1 x r2| / |r0|`` a core factor ``K(h
 ``D = (r_c^(2n) + h^(2n))^(1/n)`` (Vatistas) or ``h^2 / (1 - exp(-alpha h^2 / r_c^2))``
 (Lamb-Oseen), it has no branch: a target on the segment or its extension gives
 ``r1 x r2 = 0`` and so zero velocity, and ``|r1|, |r2|`` get a floor so an endpoint target
-gives zero, never NaN.  ``induced_velocity`` is the numba kernel (parallel over
-targets, fp64); ``induced_velocity_reference`` the numpy-broadcast version it is tested
-against.
+gives zero, never NaN.  ``induced_velocity`` is the numba kernel (fp64; parallel over
+targets for large calls, serial below ``PARALLEL_MIN_INTERACTIONS``);
+``induced_velocity_reference`` the numpy-broadcast version it is tested against.
+
+The compiled kernels are cached on disk (numba ``cache=True``: next to this file in
+``__pycache__``, or in the user's cache folder when the install location is read-only),
+so a new process, e.g. a study worker, loads them instead of compiling; where no folder is
+writable they are compiled in each process.
 """
 
 from __future__ import annotations
@@ -73,8 +78,19 @@ def induced_velocity_reference(targets, start, end, gamma, core_radius, core=Non
     return np.einsum("ts,tsk->tk", coef, cross)
 
 
-def _make_kernel(code: int):
-    """Compile the kernel for one core model.
+# Smallest call (targets x segments) that runs on numba's threads.  On a loaded machine a
+# thread waits a time slice for its sibling: on 2 cores shared with another job, 2 threads took a
+# flat 6-7 ms for calls of 6.6e4-1e6 interactions that one thread does in 0.2-3.6 ms (the
+# free wake's calls are 5e4-1e5), and broke even only from about 4e6 (serial / parallel
+# 0.88-1.04 from 2e6 to 1.7e7).  While the other job paused, two threads paid from 4e3
+# interactions (1.2x) to 6.6e4 (1.8x): the threshold gives up at most 2x when the machine
+# is idle to avoid losing 2-30x when it is not.  Worker processes run numba on one thread
+# and so always serially.  benchmarks/bench_biot_savart_threads.py measures the crossover.
+PARALLEL_MIN_INTERACTIONS = 4_000_000
+
+
+def _make_kernel(code: int, parallel: bool):
+    """Compile the kernel for one core model, parallel over targets or serial.
 
     ``code`` is a compile-time constant, so the core selection folds away and the inner
     loop has no branch at all.  Inputs are separate coordinate arrays (structure of
@@ -84,16 +100,18 @@ def _make_kernel(code: int):
     ``fastmath`` (Vatistas cores) is safe here: no input or intermediate is NaN or
     infinite (the length floors see to it), and reassociation changes results at round-off
     only (tested against the reference to 1e-12).
-    """
 
-    # fastmath for the algebraic Vatistas cores only: Lamb-Oseen's expm1 of tiny arguments
-    # must not be rewritten as 1 - exp.
-    @numba.njit(parallel=True, fastmath=code > 0, error_model="numpy")
+    Both closure variables, ``code`` and ``loop``, are part of numba's on-disk cache key,
+    so the four variants (two core families x parallel or serial) of this one function
+    are cached side by side; the compiler options are not in the key.
+    """
+    loop = numba.prange if parallel else range
+
     def kernel(tx, ty, tz, ax, ay, az, bx, by, bz, gamma, rc2, out):  # pragma: no cover - compiled
         n_t = tx.size
         n_s = ax.size
         inv4pi = 1.0 / (4.0 * math.pi)
-        for t in numba.prange(n_t):
+        for t in loop(n_t):
             px, py, pz = tx[t], ty[t], tz[t]
             vx = 0.0
             vy = 0.0
@@ -130,23 +148,38 @@ def _make_kernel(code: int):
             out[t, 1] = vy * inv4pi
             out[t, 2] = vz * inv4pi
 
-    return kernel
+    # fastmath for the algebraic Vatistas cores only: Lamb-Oseen's expm1 of tiny arguments
+    # must not be rewritten as 1 - exp.
+    options = {"parallel": parallel, "fastmath": code > 0, "error_model": "numpy"}
+    try:
+        return numba.njit(cache=True, **options)(kernel)
+    except RuntimeError:  # numba found no writable cache folder: compile in this process
+        return numba.njit(**options)(kernel)
 
 
 _KERNELS: dict = {}
 
 
-def _kernel_for(code: int):
-    if code not in _KERNELS:
-        _KERNELS[code] = _make_kernel(code)
-    return _KERNELS[code]
+def _kernel_for(code: int, parallel: bool):
+    key = (code, parallel)
+    if key not in _KERNELS:
+        _KERNELS[key] = _make_kernel(code, parallel)
+    return _KERNELS[key]
 
 
-def induced_velocity(targets, start, end, gamma, core_radius, core=None):
+def induced_velocity(targets, start, end, gamma, core_radius, core=None, parallel=None):
     """Velocity (T, 3) at ``targets`` from the segments: the numba kernel (see module doc).
 
     One kernel is compiled per core model (on first use), so its inner loop has no branch.
     Coordinates travel as separate contiguous arrays, so the segment loop vectorizes.
+
+    Parameters
+    ----------
+    parallel : bool, optional
+        Run on numba's threads (``numba.get_num_threads()``) or on this one.  Default:
+        parallel when more than one thread is allowed and the call has at least
+        ``PARALLEL_MIN_INTERACTIONS`` target-segment pairs.  Both give the same velocities
+        to round-off.
     """
     targets = np.ascontiguousarray(targets, dtype=np.float64)
     start = np.ascontiguousarray(start, dtype=np.float64)
@@ -155,7 +188,12 @@ def induced_velocity(targets, start, end, gamma, core_radius, core=None):
     core_radius = np.ascontiguousarray(core_radius, dtype=np.float64)
     if np.any(core_radius <= 0):
         raise ValueError("core_radius must be > 0 for every segment")
+    if parallel is None:
+        parallel = (
+            targets.shape[0] * start.shape[0] >= PARALLEL_MIN_INTERACTIONS
+            and numba.get_num_threads() > 1
+        )
     out = np.empty((targets.shape[0], 3))
     cols = [np.ascontiguousarray(a[:, k]) for a in (targets, start, end) for k in range(3)]
-    _kernel_for(_core_code(core))(*cols, gamma, core_radius * core_radius, out)
+    _kernel_for(_core_code(core), bool(parallel))(*cols, gamma, core_radius * core_radius, out)
     return out
