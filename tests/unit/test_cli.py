@@ -249,3 +249,14 @@ def test_describe_shows_the_hub_of_an_articulated_rotor(capsys):
     assert hub["lag_damping_N_m_s_per_rad"] == 700.0 and hub["delta3_deg"] == pytest.approx(15.0)
     assert main(["describe", "articulated-example"]) == 0
     assert "lag at 0.393 m" in capsys.readouterr().out
+
+
+def test_describe_starts_without_scipy_numba_or_matplotlib():
+    # Start-up time: describing a rotor needs numpy and pydantic only (scipy.optimize alone
+    # took about 0.3 s to import; benchmarks/bench_startup.py).
+    code = (
+        "import sys; from rotorlab.cli import main; main(['describe', 'bo105-baseline']); "
+        "print(sorted({m.split('.')[0] for m in sys.modules} & {'scipy', 'numba', 'matplotlib'}))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip().splitlines()[-1] == "[]", out.stdout

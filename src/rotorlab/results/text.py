@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
-from ..analyses.describe import RotorDescription
-from ..analyses.modes import ModesResult
+if TYPE_CHECKING:  # annotations only: importing the analyses here would slow every command
+    from ..analyses.describe import RotorDescription
+    from ..analyses.modes import ModesResult
 
 
 def format_description(d: RotorDescription) -> str:

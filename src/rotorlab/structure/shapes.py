@@ -21,12 +21,13 @@ from __future__ import annotations
 from functools import cache
 
 import numpy as np
-from scipy.optimize import brentq
 
 
 @cache
 def cantilever_eigenvalue(n: int) -> float:
     """Root ``b_n`` of ``cos(b) cosh(b) = -1`` (n = 1, 2, ...); b_1 = 1.8751040687."""
+    from scipy.optimize import brentq  # here, not at import: ~0.3 s a command start-up needs not
+
     if n < 1:
         raise ValueError(f"mode number must be >= 1, got {n}")
     guess = (2 * n - 1) * np.pi / 2
