@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import ConvergenceError
+from ..threads import single_blas_thread
 from .fourier import FourierBasis
 
 _H = 1e-30
@@ -202,7 +203,11 @@ def solve_harmonic_balance(
         A = J(X_q, X_p)
         njev += 1
         try:
-            step = np.linalg.solve(A, -Fx)
+            # A few hundred unknowns: BLAS threads only contend (361 unknowns: 3.1-149 ms a
+            # solve on two threads of two loaded cores, 1.4-2.7 ms on one thread;
+            # benchmarks/bench_blas_threads.py).
+            with single_blas_thread():
+                step = np.linalg.solve(A, -Fx)
         except np.linalg.LinAlgError:
             raise ConvergenceError(
                 "harmonic balance: singular Jacobian", history, (X_q, X_p)
