@@ -7,14 +7,25 @@ stability analyses, summed over the cases (work, not wall: cases run in parallel
 The study issue's goals: under 60 s on the 2-core development machine, 20 s stretch.
 
     python benchmarks/bench_study.py [STUDY] [--workers N] [--results results.json]
+    python benchmarks/bench_study.py [STUDY] --command [--baseline-src DIR] [--repeat N]
 
 ``--results`` reads the split off a stored ``results.json`` instead of running.
+``--command`` runs ``rotorlab study`` as a fresh process, as a user does, and reports its
+wall time and the CPU time of it and its workers (``getrusage`` of the children); with
+``--baseline-src`` (the ``src`` folder of another checkout) that tree's command runs too,
+interleaved, and the ratios are printed.  ``--json PATH`` also writes the numbers.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
 from pathlib import Path
 
 
@@ -45,14 +56,68 @@ def run(study="seed-forward-flight", workers=None) -> dict:
     return split(run_study(definition, base, workers=workers))
 
 
+def _command_once(study, src: Path, workers=None) -> dict:
+    """Wall and CPU time (s) of one ``rotorlab study`` process (and its workers)."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(src), *filter(None, [env.get("PYTHONPATH")])])
+    entry = "import sys; from rotorlab.cli import main; sys.exit(main())"
+    with tempfile.TemporaryDirectory() as out:
+        args = [sys.executable, "-c", entry, "study", str(study), "-o", out]
+        args += ["--workers", str(workers)] if workers else []
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        t = time.perf_counter()
+        subprocess.run(args, env=env, check=True, stdout=subprocess.DEVNULL,
+                       stderr=subprocess.DEVNULL)  # fmt: skip
+        wall = time.perf_counter() - t
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        results = json.loads((Path(out) / "results.json").read_text())
+    return {
+        "wall_s": wall,
+        "cpu_s": (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime),
+        "study_wall_s": results["wall_time_s"],
+        "workers": results["workers"],
+    }
+
+
+def command(study="seed-forward-flight", workers=None, repeat=1, baseline_src=None) -> dict:
+    """Wall and CPU time of ``rotorlab study`` from this tree (and ``baseline_src``)."""
+    import rotorlab
+
+    trees = {"this": Path(rotorlab.__file__).resolve().parents[1]}
+    if baseline_src:
+        trees["baseline"] = Path(baseline_src)
+    runs: dict = {name: [] for name in trees}
+    for _ in range(repeat):
+        for name, src in trees.items():  # interleaved: the load hits both alike
+            runs[name].append(_command_once(study, src, workers))
+    best = {name: min(r, key=lambda x: x["wall_s"]) for name, r in runs.items()}
+    out = {"study": str(study), "repeat": repeat, "load_average_1min": os.getloadavg()[0],
+           "runs": runs, "best": best}  # fmt: skip
+    if baseline_src:
+        out["wall_speedup_this_over_baseline"] = best["baseline"]["wall_s"] / best["this"]["wall_s"]
+        out["cpu_ratio_this_over_baseline"] = best["this"]["cpu_s"] / best["baseline"]["cpu_s"]
+    return out
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("study", nargs="?", default="seed-forward-flight")
     p.add_argument("--workers", type=int)
     p.add_argument("--results", type=Path)
+    p.add_argument("--command", action="store_true", help="time the rotorlab study command")
+    p.add_argument("--baseline-src", type=Path, metavar="DIR", help="with --command")
+    p.add_argument("--repeat", type=int, default=1, help="with --command")
+    p.add_argument("--json", type=Path, metavar="PATH", help="also write the numbers here")
     a = p.parse_args()
-    out = split(json.loads(a.results.read_text())) if a.results else run(a.study, a.workers)
+    if a.command:
+        out = command(a.study, a.workers, a.repeat, a.baseline_src)
+    elif a.results:
+        out = split(json.loads(a.results.read_text()))
+    else:
+        out = run(a.study, a.workers)
     print(json.dumps(out, indent=2))
+    if a.json:
+        a.json.write_text(json.dumps(out, indent=2) + "\n")
 
 
 if __name__ == "__main__":

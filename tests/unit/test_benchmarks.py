@@ -101,3 +101,46 @@ def test_basis_benchmark_smoke():
     res = _load("bench_basis").run(repeat=1)
     assert set(res["ratio_blade_over_uniform"]) == {"modes", "trim", "floquet"}
     assert all(r > 0 for r in res["ratio_blade_over_uniform"].values()), res
+
+
+def test_biot_savart_threads_benchmark_smoke():
+    """Serial and parallel kernels timed by size (they agree, checked inside)."""
+    res = _load("bench_biot_savart_threads").run((32, 128), repeat=1, min_s=0.002)
+    assert [r["interactions"] for r in res["rows"]] == [32 * 32, 128 * 128]
+    assert all(r["serial_s"] > 0 and r["parallel_s"] > 0 for r in res["rows"]), res
+    assert res["crossover_interactions"] in (None, 32 * 32, 128 * 128)
+
+
+def test_kernel_cache_benchmark_smoke():
+    """A process that finds the kernels on disk makes its first call faster than one that compiles."""
+    res = _load("bench_kernel_cache").run(repeat=1)
+    assert res["speedup_cached_over_compiled"]["both"] > 1.0, res
+
+
+def test_startup_benchmark_smoke():
+    """``rotorlab describe`` runs and imports neither scipy nor numba."""
+    res = _load("bench_startup").run(repeat=1)
+    assert res["best_s"]["this"] > 0
+    assert res["heavy_imports"]["this"] == [], res
+
+
+def test_study_command_benchmark_smoke(tmp_path):
+    """The study command's wall and CPU time, on a one-case study."""
+    study = tmp_path / "tiny.toml"
+    study.write_text(
+        'name = "tiny"\ndescription = "one linear-inflow trim"\nkind = "forward-flight"\n'
+        'rotors = ["bo105-baseline"]\ninflows = ["linear"]\n'
+        "[[flights]]\nadvance_ratio = 0.15\nshaft_tilt_deg = 2.0\n"
+        "[target]\nthrust = 25000.0\nroll_moment = 10.0\npitch_moment = 10.0\n"
+        "[numerics]\nharmonics = 2\n"
+    )
+    res = _load("bench_study").command(study, workers=1)
+    best = res["best"]["this"]
+    assert best["workers"] == 1 and 0 < best["study_wall_s"] < best["wall_s"], res
+    assert best["cpu_s"] > 0
+
+
+def test_blas_threads_benchmark_smoke():
+    """The dense solve timed on the default BLAS threads and on one (same answer inside)."""
+    res = _load("bench_blas_threads").run(n=120, repeat=1, min_s=0.005)
+    assert res["best_s"]["one_thread"] > 0 and res["speedup_one_thread"] > 0, res
