@@ -1,7 +1,7 @@
 """Aeroelastic stability.
 
 Rigid flapping closed forms, Liouville, the classic flap equation, time simulation,
-Floquet vs multiblade coordinates.
+Floquet vs multiblade coordinates; the Magnus integrator against closed forms.
 """
 
 import math
@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pytest
 from scipy.integrate import quad, solve_ivp
+from scipy.linalg import expm
 
 from rotorlab.aero.greenberg import QuasiSteadyGreenberg
 from rotorlab.aero.inflow import ConstantInflow
@@ -24,7 +25,7 @@ from rotorlab.definition import load_rotor, loads_rotor
 from rotorlab.definition.flight import FlightCondition, WindTunnelTrim
 from rotorlab.model import AeroSettings, RotorModel
 from rotorlab.operating_point import OperatingPoint
-from rotorlab.solvers.floquet import floquet
+from rotorlab.solvers.floquet import floquet, magnus_transition_matrix, transition_matrix
 from rotorlab.solvers.fourier import FourierBasis
 from rotorlab.solvers.harmonic_balance import HarmonicBalanceResult
 from rotorlab.solvers.time_marching import rk4
@@ -59,6 +60,57 @@ lift_slope = {A}
 cd0 = 0.0
 stall_angle_deg = 30.0
 """
+
+
+def _stiff_constant_system():
+    """Three damped oscillators at 1, 20 and 60 rad/s: ``[[0, I], [-K, -C]]``."""
+    k = np.diag([1.0, 400.0, 3600.0])
+    c = np.diag([0.1, 0.4, 1.2])
+    return np.block([[np.zeros((3, 3)), np.eye(3)], [-k, -c]])
+
+
+@pytest.mark.parametrize("order", [4, 6])
+def test_magnus_is_exact_for_a_constant_stiff_system(order):
+    # Closed form: Phi(T) = exp(A T).  Four steps over 60 / (2 pi) * T ~ 19 cycles of the
+    # fastest mode: the exponential of each step is exact whatever the eigenvalues, where
+    # RK4 with the same four steps blows up.
+    a = _stiff_constant_system()
+    period = 2.0
+
+    def A(t):
+        return np.broadcast_to(a, (np.size(t), 6, 6))
+
+    exact = expm(a * period)
+    phi = magnus_transition_matrix(A, period, 4, order)
+    assert np.abs(phi - exact).max() < 1e-12 * np.abs(exact).max()
+    t = np.linspace(0, period, 9)
+    rk4_phi = transition_matrix(A(t), period)
+    assert np.abs(rk4_phi - exact).max() > 1.0
+
+
+def _mathieu(t):
+    """Damped Mathieu-type system, period pi: y'' + (0.1 - 0.05 sin 2t) y' + (2 - 1.2 cos 2t) y = 0."""
+    t = np.asarray(t, float)
+    out = np.zeros((t.size, 2, 2))
+    out[:, 0, 1] = 1.0
+    out[:, 1, 0] = -(2.0 - 1.2 * np.cos(2 * t))
+    out[:, 1, 1] = -(0.1 - 0.05 * np.sin(2 * t))
+    return out
+
+
+@pytest.mark.parametrize("order", [4, 6])
+def test_magnus_converges_at_its_order_on_a_mathieu_equation(order):
+    # Reference: scipy DOP853 at rtol 1e-13 (independent integrator).  The error of the
+    # transition matrix falls by 2^order per halving of the step (observed 4.00 and 5.99).
+    def rhs(t, y):
+        return (_mathieu([t])[0] @ y.reshape(2, 2)).ravel()
+
+    ref = solve_ivp(rhs, (0, np.pi), np.eye(2).ravel(), method="DOP853", rtol=1e-13, atol=1e-14)
+    ref = ref.y[:, -1].reshape(2, 2)
+    errors = [np.abs(magnus_transition_matrix(_mathieu, np.pi, s, order) - ref).max()
+              for s in (16, 32)]  # fmt: skip
+    assert np.log2(errors[0] / errors[1]) == pytest.approx(order, abs=0.1)
+    assert errors[1] < (3e-6 if order == 4 else 1e-8)
 
 
 def _rigid_state(mu, cutout=0.0, inflow=None, lambda_i=0.0):
