@@ -143,10 +143,11 @@ def trend_table():
 
     Per case: the lag 1 and lag 2 real parts (1/s), the least damped mode below 6/rev, the
     real parts of lag 4-8 (the undamped in-plane discretization modes), their rotating
-    frequencies from the MBC collective coordinate, the RK4 steps per revolution and the number of unstable modes.
+    frequencies from the MBC collective coordinate, the Floquet integrator's steps per
+    revolution and the number of unstable modes.
     """
     print("\n| rotor | mu | shaft (deg) | lag 1 (1/s) | lag 2 (1/s) | least damped below 6/rev "
-          "| lag 4-8 real parts (1/s) | lag 4-8 frequencies (/rev, MBC) | RK4 steps/rev "
+          "| lag 4-8 real parts (1/s) | lag 4-8 frequencies (/rev, MBC) | Floquet steps/rev "
           "| unstable modes |")  # fmt: skip
     print("|---|---|---|---|---|---|---|---|---|---|")
     for name in ROTORS:
@@ -167,7 +168,7 @@ def trend_table():
             print(f"| {name} | {mu} | {tilt:g} | {by['lag', 1].real_part_per_s:.3f} | "
                   f"{by['lag', 2].real_part_per_s:.3f} | {least.label} {least.order} "
                   f"{least.real_part_per_s:.3f} | {min(high):.3f} .. {max(high):.3f} | "
-                  f"{min(freq):.1f} .. {max(freq):.1f} | {fl.extra.get('rk4_steps_per_rev')} | "
+                  f"{min(freq):.1f} .. {max(freq):.1f} | {fl.extra.get('floquet_steps_per_rev')} | "
                   f"{unstable} |", flush=True)  # fmt: skip
 
 

@@ -1,7 +1,8 @@
 """Aeroelastic stability.
 
 Rigid flapping closed forms, Liouville, the classic flap equation, time simulation,
-Floquet vs multiblade coordinates; the Magnus integrator against closed forms.
+Floquet vs multiblade coordinates; the Magnus integrator against closed forms and the
+RK4 reference.
 """
 
 import math
@@ -25,7 +26,13 @@ from rotorlab.definition import load_rotor, loads_rotor
 from rotorlab.definition.flight import FlightCondition, WindTunnelTrim
 from rotorlab.model import AeroSettings, RotorModel
 from rotorlab.operating_point import OperatingPoint
-from rotorlab.solvers.floquet import floquet, magnus_transition_matrix, transition_matrix
+from rotorlab.solvers.floquet import (
+    RK4,
+    Magnus,
+    floquet,
+    magnus_transition_matrix,
+    transition_matrix,
+)
 from rotorlab.solvers.fourier import FourierBasis
 from rotorlab.solvers.harmonic_balance import HarmonicBalanceResult
 from rotorlab.solvers.time_marching import rk4
@@ -248,7 +255,9 @@ def test_perturbation_decays_at_the_floquet_rate(small_trim):
     lag1 = next(m for m in res.modes if (m.label, m.order) == ("lag", 1))
     model, op = small_trim.model, small_trim.operating_point()
     n = model.beam.n_dof
-    steps = res.extra["rk4_steps_per_rev"]
+    # the explicit march needs RK4's stiff-limited step (the default Magnus step is not)
+    reference = stability(small_trim, "floquet", StabilitySettings(integrator=RK4()))
+    steps = reference.extra["floquet_steps_per_rev"]
     T = 2 * np.pi / model.omega
     psi = np.linspace(0, 2 * np.pi, 2 * steps + 1)
     fl = floquet(state_matrices(*periodic_matrices(small_trim, psi)), T)
@@ -323,13 +332,52 @@ def test_floquet_and_mbc_close_in_forward_flight(small_trim):
 
 
 def test_transition_matrix_step_count_is_converged(small_trim):
-    a = stability(small_trim, "floquet")
-    b = stability(small_trim, "floquet", StabilitySettings(steps_per_cycle=128))
-    for m in a.modes[:5]:
-        other = next(x for x in b.modes if (x.label, x.order) == (m.label, m.order))
-        # Doubling the steps moves each exponent by less than 1e-5 of its frequency (a
-        # damping-ratio change below 1e-5, also for the nearly neutral high lag mode).
-        assert abs(other.real_part_per_s - m.real_part_per_s) < 1e-5 * 2 * np.pi * m.frequency_hz
+    # The RK4 reference: doubling its steps moves each exponent by less than 1e-5 of its
+    # frequency (a damping-ratio change below 1e-5, also for the nearly neutral high lag
+    # mode).  The default Magnus integrator: doubling its 128 steps per revolution moves
+    # every exponent, the fast modes included, by less than 1e-7 of its frequency.
+    for coarse, fine in (
+        (RK4(), RK4(steps_per_cycle=128)),
+        (Magnus(), Magnus(steps=256)),
+    ):
+        a = stability(small_trim, "floquet", StabilitySettings(integrator=coarse))
+        b = stability(small_trim, "floquet", StabilitySettings(integrator=fine))
+        tol = 1e-5 if isinstance(coarse, RK4) else 1e-7
+        modes = a.modes[:5] if isinstance(coarse, RK4) else a.modes
+        for m in modes:
+            other = next(x for x in b.modes if (x.label, x.order) == (m.label, m.order))
+            scale = 2 * np.pi * m.frequency_hz
+            assert abs(other.real_part_per_s - m.real_part_per_s) < tol * scale, (coarse, m)
+            assert abs(other.frequency_hz - m.frequency_hz) < tol * m.frequency_hz, (coarse, m)
+
+
+@pytest.mark.parametrize(
+    ("name", "mu", "tilt"), [("bo105-smart", 0.25, 4.0), ("bo105-baseline", 0.15, 2.0)]
+)
+def test_magnus_default_matches_converged_rk4_on_seed_cases(name, mu, tilt):
+    # Reference: the RK4 transition matrix at twice its default steps per cycle of the
+    # fastest mode (7300-7600 steps per revolution) on the same periodic matrices.  Every
+    # mode below 6/rev -- frequency, resolved 1/rev branch and real part -- agrees with the
+    # default Magnus integrator (128 steps/rev) to 1e-6 relative (measured: 2e-9).
+    tr = trim(load_rotor(name), FlightCondition(advance_ratio=mu, shaft_tilt_deg=tilt),
+              WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0))  # fmt: skip
+    new = stability(tr, "floquet")
+    ref = stability(tr, "floquet", StabilitySettings(integrator=RK4(steps_per_cycle=128)))
+    assert new.extra == {"floquet_integrator": "magnus6", "floquet_steps_per_rev": 128}
+    assert ref.extra["floquet_steps_per_rev"] > 7000
+    by = {(m.label, m.order): m for m in ref.modes}
+    assert len(by) == len(ref.modes) == len(new.modes)
+    low = [m for m in new.modes if m.frequency_per_rev < 6]
+    assert len(low) >= 6
+    for m in low:
+        r = by[m.label, m.order]
+        assert m.frequency_per_rev == pytest.approx(r.frequency_per_rev, rel=1e-6)
+        assert m.real_part_per_s == pytest.approx(r.real_part_per_s, rel=1e-6)
+    # the fast in-plane modes (up to 59/rev), resolved to the same branches
+    for m in new.modes:
+        assert m.frequency_per_rev == pytest.approx(
+            by[m.label, m.order].frequency_per_rev, rel=1e-6
+        )
 
 
 def test_dynamic_inflow_collective_flap_matches_hand_built_system():

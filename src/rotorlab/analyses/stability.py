@@ -26,7 +26,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..solvers.eigen import quadratic_eigen
-from ..solvers.floquet import floquet
+from ..solvers.floquet import RK4, Magnus, floquet_from_monodromy
 from ..solvers.fourier import FourierBasis, harmonics
 from ..solvers.mbc import averaged_fixed_frame, coordinate_names
 from .modes import rotating_modes
@@ -39,23 +39,26 @@ class StabilitySettings:
 
     Attributes
     ----------
-    steps : int
-        Minimum RK4 steps per revolution for the transition matrix (>= 16).
-    steps_per_cycle : int
-        RK4 steps per period of the fastest mode; the step count is raised to meet it
-        (64 keeps RK4's numerical damping below 1e-6 of a cycle's decay).
+    integrator : Magnus or RK4
+        Integrator of the Floquet transition matrix (``rotorlab.solvers.floquet``).
+        Default: the sixth-order Magnus method, 128 steps per revolution (docs/stability.md,
+        "Cost"); ``RK4()`` is the stiff-limited reference (64 steps per period of the
+        fastest mode, 3654 to 3780 per revolution for the bundled rotors).
     mbc_points : int
-        Azimuths averaged for the constant-coefficient MBC system (a multiple of the
-        number of blades is used).
+        Azimuths at which the periodic matrices are evaluated (Fourier-interpolated to the
+        integrator's nodes) and averaged for the constant-coefficient systems (MBC: a
+        multiple of the number of blades is used).
     """
 
-    steps: int = 256
+    integrator: Magnus | RK4 = field(default_factory=Magnus)
     mbc_points: int = 32
-    steps_per_cycle: int = 64
 
     def __post_init__(self):
-        if self.steps < 16:
-            raise ValueError(f"StabilitySettings.steps must be >= 16, got {self.steps}")
+        if not isinstance(self.integrator, Magnus | RK4):
+            raise TypeError(
+                f"StabilitySettings.integrator must be Magnus(...) or RK4(...), "
+                f"got {self.integrator!r}"
+            )
 
 
 @dataclass(frozen=True)
@@ -167,7 +170,7 @@ def state_matrices(M, C, K):
     """First-order ``A = [[0, I], [-M^-1 K, -M^-1 C]]`` for each azimuth."""
     n = M.shape[-1]
     top = np.concatenate([np.zeros_like(M), np.broadcast_to(np.eye(n), M.shape)], axis=-1)
-    bottom = np.concatenate([-np.linalg.solve(M, K), -np.linalg.solve(M, C)], axis=-1)
+    bottom = -np.linalg.solve(M, np.concatenate([K, C], axis=-1))  # one factorization
     return np.concatenate([top, bottom], axis=-2)
 
 
@@ -241,15 +244,22 @@ def stability(
             eta, vecs = avg.eigenvalues, avg.vectors
             entries = [(eta[k], vecs[:, k]) for k in range(eta.size)]
         else:
-            fastest = np.abs(avg.eigenvalues).max() / om  # per rev
-            steps = max(settings.steps, int(np.ceil(settings.steps_per_cycle * fastest)))
-            psi = np.linspace(0.0, 2 * np.pi, 2 * steps + 1)
-            A = state_matrices(*_interpolated(Mg, Cg, Kg, psi))
-            fl = floquet(A, 2 * np.pi / om)
+            fastest = np.abs(avg.eigenvalues).max() / om  # cycles per rev
+            interpolant = _interpolant(Mg, Cg, Kg)
+
+            def A(t):  # first-order system matrices at times t (s)
+                return state_matrices(*interpolant(om * t))
+
+            period = 2 * np.pi / om
+            phi, steps = settings.integrator.monodromy(A, period, fastest)
+            fl = floquet_from_monodromy(phi, period)
             entries = _resolve_frequencies(fl, avg, om, Mbar, n)
-            extra_steps = steps
         modes = _modes(entries, om, Mbar, energy_label, "blade")
-        extra = {} if invariant else {"rk4_steps_per_rev": extra_steps}
+        extra = (
+            {}
+            if invariant
+            else {"floquet_integrator": settings.integrator.name, "floquet_steps_per_rev": steps}
+        )
     else:
         nb = model.n_blades
         pts = settings.mbc_points + (-settings.mbc_points) % nb
@@ -414,16 +424,18 @@ def _resolve_frequencies(fl, avg, om, Mbar, n):
     return entries
 
 
-def _interpolated(Mg, Cg, Kg, psi):
-    """Fourier interpolation of matrices sampled on a uniform grid to azimuths ``psi``."""
+def _interpolant(Mg, Cg, Kg):
+    """Fourier interpolant of matrices sampled on a uniform grid: ``psi -> (M, C, K)``."""
     S = Mg.shape[0]
     h = (S - 1) // 2
-    out = []
-    for X in (Mg, Cg, Kg):
-        coef = harmonics(X, h, axis=0)
-        E = FourierBasis(h, 2 * h + 1).evaluation(psi)
-        out.append(np.einsum("kc,c...->k...", E, coef))
-    return out
+    basis = FourierBasis(h, 2 * h + 1)
+    coefs = [harmonics(X, h, axis=0) for X in (Mg, Cg, Kg)]
+
+    def at(psi):
+        E = basis.evaluation(np.asarray(psi, float))
+        return [(E @ c.reshape(c.shape[0], -1)).reshape(E.shape[0], *c.shape[1:]) for c in coefs]
+
+    return at
 
 
 def _modes(entries, om, Mbar, energy_label, mbc_default):
