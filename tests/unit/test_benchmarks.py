@@ -40,9 +40,15 @@ def test_floquet_batched_columns_benchmark_smoke():
     mod = _load("bench_floquet")
     from rotorlab.structure.beam import StructureSettings
 
-    res = mod.run(StructureSettings(3, 3, 2), steps=256)
+    res = mod.run(StructureSettings(3, 3, 2), steps=256, repeat=2)
     assert res["max_difference"] < 1e-12, res  # the same transition matrix
     assert res["speedup"] > 1.0, res
+    # Magnus (default) vs RK4: the same modes below 6/rev as RK4 at twice its steps, a
+    # converged step count, and the ratio measured in this one run.
+    for key in ("frequency", "real_part"):
+        assert res["below_6_per_rev_vs_rk4_doubled"]["magnus"][key] < 1e-6, res
+        assert res["magnus_step_halving"]["128_vs_256"][key] < 1e-7, res
+    assert res["ratio_monodromy_rk4_over_magnus"] > 1.0, res
 
 
 def test_biot_savart_benchmark_smoke():
