@@ -7,7 +7,8 @@ moments 10 N m).  Measured in one run:
   Magnus integrator (128 steps/rev) and with ``RK4()``, the integrator and step rule the
   analysis shipped with until the Magnus default (64 steps per cycle of the fastest
   mode), best of ``repeat``, interleaved; their ratio, and the ratio of the
-  transition-matrix stage alone (``A(psi)`` at the integrator's nodes + integration);
+  transition-matrix stage alone (``A(psi)`` at the integrator's nodes + integration), also
+  for the fourth-order method and other step counts;
 - the agreement of every mode below 6/rev with RK4 at twice its steps (the converged
   reference), for both integrators, and the Magnus step convergence (64 / 128 / 256
   steps per revolution);
@@ -110,6 +111,10 @@ def run(structure=None, steps=1024, repeat=5):
 
     m_rk4 = _best(lambda: RK4().monodromy(A, T, fastest), max(1, repeat // 2))[0]
     m_mag = _best(lambda: Magnus().monodromy(A, T, fastest), repeat)[0]
+    variants = {
+        f"magnus{o}_{n}": _best(lambda o=o, n=n: Magnus(o, n).monodromy(A, T, fastest), repeat)[0]
+        for o, n in ((4, 128), (4, 256), (6, 256))
+    }
 
     # Batched columns vs one at a time (RK4, ``steps`` steps).
     psi = np.linspace(0, 2 * np.pi, 2 * steps + 1)
@@ -128,6 +133,7 @@ def run(structure=None, steps=1024, repeat=5):
         "monodromy_rk4_s": m_rk4,
         "monodromy_magnus_s": m_mag,
         "ratio_monodromy_rk4_over_magnus": m_rk4 / m_mag,
+        "monodromy_other_magnus_s": variants,
         "steps_per_rev": {
             "rk4": old.extra["floquet_steps_per_rev"],
             "magnus": res.extra["floquet_steps_per_rev"],
