@@ -7,7 +7,8 @@ times for all modes (up to 59/rev: RK4's own error on the fast modes is 1e-4 1/s
 default).  Prints, as Markdown, the largest differences over the modes, each cell
 ``relative frequency / relative real part / absolute real part (1/s)``, for the default
 Magnus integrator (128 steps/rev) and for RK4 at its default; then the Magnus step
-convergence (64 / 128 / 256 steps per revolution).  Timing is
+convergence (64 / 128 / 256 steps per revolution) and the fourth-order Magnus method at
+128 and 256 steps against the same reference (modes below 6/rev).  Timing is
 ``benchmarks/bench_floquet.py``.  Usage::
 
     python3 scripts/floquet_integrators.py
@@ -76,13 +77,21 @@ def main():
                 )
                 for s in (64, 128, 256)
             }
-            conv.append((name, mu, by_steps))
-    print("\n| rotor | mu | Magnus 64 vs 128 steps/rev | 128 vs 256 | 128 vs 256, all modes |")
-    print("|---|---|---|---|---|")
-    for name, mu, s in conv:
+            fourth = [
+                differences(
+                    stability(tr, "floquet", StabilitySettings(integrator=Magnus(4, s))), ref
+                )
+                for s in (128, 256)
+            ]
+            conv.append((name, mu, by_steps, fourth))
+    print("\n| rotor | mu | Magnus 64 vs 128 steps/rev | 128 vs 256 | 128 vs 256, all modes "
+          "| 4th order, 128 steps, vs RK4 x2 | 4th order, 256 steps |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|")
+    for name, mu, s, fourth in conv:
         print(f"| {name} | {mu} | {fmt(differences(s[64], s[128]))} | "
               f"{fmt(differences(s[128], s[256]))} | "
-              f"{fmt(differences(s[128], s[256], float('inf')))} |")  # fmt: skip
+              f"{fmt(differences(s[128], s[256], float('inf')))} | "
+              f"{fmt(fourth[0])} | {fmt(fourth[1])} |")  # fmt: skip
 
 
 if __name__ == "__main__":
