@@ -380,6 +380,31 @@ def test_magnus_default_matches_converged_rk4_on_seed_cases(name, mu, tilt):
         )
 
 
+def test_magnus_step_floor_resolves_stiff_lag_damper_roots():
+    # The articulated example's lag damper gives real roots to -44000 1/s; the default
+    # keeps 2 Magnus steps per 2 pi / |lambda|max (896/rev here).  Doubling that moves the
+    # modes below 6/rev by less than 1e-8 (RK4 at 28660 steps/rev agrees to 1e-10,
+    # docs/bundled-rotors.md); without the floor, 128 steps are off by about 1e-4 1/s.
+    # The root near -250 1/s (multiplier ~1e-15, at round-off for any integrator) is left out.
+    tr = trim(load_rotor("articulated-example"), FlightCondition(advance_ratio=0.2, shaft_tilt_deg=4.0),
+              WindTunnelTrim(thrust=25000.0), settings=TrimSettings(harmonics=4))  # fmt: skip
+    runs = {
+        k: stability(tr, "floquet", StabilitySettings(integrator=Magnus(steps_per_cycle=k)))
+        for k in (2, 4, 0)
+    }
+    assert runs[2].extra["floquet_steps_per_rev"] > 800
+    by = {k: {(m.label, m.order): m for m in r.modes} for k, r in runs.items()}
+    low = [m for m in runs[2].modes if m.frequency_per_rev < 6 and m.real_part_per_s > -100]
+    assert len(low) >= 5
+    worst_floorless = 0.0
+    for m in low:
+        fine, floorless = by[4][m.label, m.order], by[0][m.label, m.order]
+        assert abs(fine.real_part_per_s - m.real_part_per_s) < 1e-8 * abs(m.real_part_per_s)
+        assert fine.frequency_per_rev == pytest.approx(m.frequency_per_rev, rel=1e-8)
+        worst_floorless = max(worst_floorless, abs(floorless.real_part_per_s - m.real_part_per_s))
+    assert worst_floorless > 1e-5
+
+
 def test_dynamic_inflow_collective_flap_matches_hand_built_system():
     # Independent: the classic linear collective flap equation with a Pitt-Peters inflow
     # state, in hover (Pitt & Peters 1981; Johnson, Helicopter Theory, sec. 10-6), over the
