@@ -1,7 +1,8 @@
 """Aeroelastic stability.
 
 Rigid flapping closed forms, Liouville, the classic flap equation, time simulation,
-Floquet vs multiblade coordinates.
+Floquet vs multiblade coordinates; the Magnus integrator against closed forms and the
+RK4 reference.
 """
 
 import math
@@ -9,6 +10,7 @@ import math
 import numpy as np
 import pytest
 from scipy.integrate import quad, solve_ivp
+from scipy.linalg import expm
 
 from rotorlab.aero.greenberg import QuasiSteadyGreenberg
 from rotorlab.aero.inflow import ConstantInflow
@@ -24,7 +26,13 @@ from rotorlab.definition import load_rotor, loads_rotor
 from rotorlab.definition.flight import FlightCondition, WindTunnelTrim
 from rotorlab.model import AeroSettings, RotorModel
 from rotorlab.operating_point import OperatingPoint
-from rotorlab.solvers.floquet import floquet
+from rotorlab.solvers.floquet import (
+    RK4,
+    Magnus,
+    floquet,
+    magnus_transition_matrix,
+    transition_matrix,
+)
 from rotorlab.solvers.fourier import FourierBasis
 from rotorlab.solvers.harmonic_balance import HarmonicBalanceResult
 from rotorlab.solvers.time_marching import rk4
@@ -59,6 +67,57 @@ lift_slope = {A}
 cd0 = 0.0
 stall_angle_deg = 30.0
 """
+
+
+def _stiff_constant_system():
+    """Three damped oscillators at 1, 20 and 60 rad/s: ``[[0, I], [-K, -C]]``."""
+    k = np.diag([1.0, 400.0, 3600.0])
+    c = np.diag([0.1, 0.4, 1.2])
+    return np.block([[np.zeros((3, 3)), np.eye(3)], [-k, -c]])
+
+
+@pytest.mark.parametrize("order", [4, 6])
+def test_magnus_is_exact_for_a_constant_stiff_system(order):
+    # Closed form: Phi(T) = exp(A T).  Four steps over 60 / (2 pi) * T ~ 19 cycles of the
+    # fastest mode: the exponential of each step is exact whatever the eigenvalues, where
+    # RK4 with the same four steps blows up.
+    a = _stiff_constant_system()
+    period = 2.0
+
+    def A(t):
+        return np.broadcast_to(a, (np.size(t), 6, 6))
+
+    exact = expm(a * period)
+    phi = magnus_transition_matrix(A, period, 4, order)
+    assert np.abs(phi - exact).max() < 1e-12 * np.abs(exact).max()
+    t = np.linspace(0, period, 9)
+    rk4_phi = transition_matrix(A(t), period)
+    assert np.abs(rk4_phi - exact).max() > 1.0
+
+
+def _mathieu(t):
+    """Damped Mathieu-type system, period pi: y'' + (0.1 - 0.05 sin 2t) y' + (2 - 1.2 cos 2t) y = 0."""
+    t = np.asarray(t, float)
+    out = np.zeros((t.size, 2, 2))
+    out[:, 0, 1] = 1.0
+    out[:, 1, 0] = -(2.0 - 1.2 * np.cos(2 * t))
+    out[:, 1, 1] = -(0.1 - 0.05 * np.sin(2 * t))
+    return out
+
+
+@pytest.mark.parametrize("order", [4, 6])
+def test_magnus_converges_at_its_order_on_a_mathieu_equation(order):
+    # Reference: scipy DOP853 at rtol 1e-13 (independent integrator).  The error of the
+    # transition matrix falls by 2^order per halving of the step (observed 4.00 and 5.99).
+    def rhs(t, y):
+        return (_mathieu([t])[0] @ y.reshape(2, 2)).ravel()
+
+    ref = solve_ivp(rhs, (0, np.pi), np.eye(2).ravel(), method="DOP853", rtol=1e-13, atol=1e-14)
+    ref = ref.y[:, -1].reshape(2, 2)
+    errors = [np.abs(magnus_transition_matrix(_mathieu, np.pi, s, order) - ref).max()
+              for s in (16, 32)]  # fmt: skip
+    assert np.log2(errors[0] / errors[1]) == pytest.approx(order, abs=0.1)
+    assert errors[1] < (3e-6 if order == 4 else 1e-8)
 
 
 def _rigid_state(mu, cutout=0.0, inflow=None, lambda_i=0.0):
@@ -196,7 +255,9 @@ def test_perturbation_decays_at_the_floquet_rate(small_trim):
     lag1 = next(m for m in res.modes if (m.label, m.order) == ("lag", 1))
     model, op = small_trim.model, small_trim.operating_point()
     n = model.beam.n_dof
-    steps = res.extra["rk4_steps_per_rev"]
+    # the explicit march needs RK4's stiff-limited step (the default Magnus step is not)
+    reference = stability(small_trim, "floquet", StabilitySettings(integrator=RK4()))
+    steps = reference.extra["floquet_steps_per_rev"]
     T = 2 * np.pi / model.omega
     psi = np.linspace(0, 2 * np.pi, 2 * steps + 1)
     fl = floquet(state_matrices(*periodic_matrices(small_trim, psi)), T)
@@ -271,13 +332,77 @@ def test_floquet_and_mbc_close_in_forward_flight(small_trim):
 
 
 def test_transition_matrix_step_count_is_converged(small_trim):
-    a = stability(small_trim, "floquet")
-    b = stability(small_trim, "floquet", StabilitySettings(steps_per_cycle=128))
-    for m in a.modes[:5]:
-        other = next(x for x in b.modes if (x.label, x.order) == (m.label, m.order))
-        # Doubling the steps moves each exponent by less than 1e-5 of its frequency (a
-        # damping-ratio change below 1e-5, also for the nearly neutral high lag mode).
-        assert abs(other.real_part_per_s - m.real_part_per_s) < 1e-5 * 2 * np.pi * m.frequency_hz
+    # The RK4 reference: doubling its steps moves each exponent by less than 1e-5 of its
+    # frequency (a damping-ratio change below 1e-5, also for the nearly neutral high lag
+    # mode).  The default Magnus integrator: doubling its 128 steps per revolution moves
+    # every exponent, the fast modes included, by less than 1e-7 of its frequency.
+    for coarse, fine in (
+        (RK4(), RK4(steps_per_cycle=128)),
+        (Magnus(), Magnus(steps=256)),
+    ):
+        a = stability(small_trim, "floquet", StabilitySettings(integrator=coarse))
+        b = stability(small_trim, "floquet", StabilitySettings(integrator=fine))
+        tol = 1e-5 if isinstance(coarse, RK4) else 1e-7
+        modes = a.modes[:5] if isinstance(coarse, RK4) else a.modes
+        for m in modes:
+            other = next(x for x in b.modes if (x.label, x.order) == (m.label, m.order))
+            scale = 2 * np.pi * m.frequency_hz
+            assert abs(other.real_part_per_s - m.real_part_per_s) < tol * scale, (coarse, m)
+            assert abs(other.frequency_hz - m.frequency_hz) < tol * m.frequency_hz, (coarse, m)
+
+
+@pytest.mark.parametrize(
+    ("name", "mu", "tilt"), [("bo105-smart", 0.25, 4.0), ("bo105-baseline", 0.15, 2.0)]
+)
+def test_magnus_default_matches_converged_rk4_on_seed_cases(name, mu, tilt):
+    # Reference: the RK4 transition matrix at twice its default steps per cycle of the
+    # fastest mode (7300-7600 steps per revolution) on the same periodic matrices.  Every
+    # mode below 6/rev -- frequency, resolved 1/rev branch and real part -- agrees with the
+    # default Magnus integrator (128 steps/rev) to 1e-6 relative (measured: 2e-9).
+    tr = trim(load_rotor(name), FlightCondition(advance_ratio=mu, shaft_tilt_deg=tilt),
+              WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0))  # fmt: skip
+    new = stability(tr, "floquet")
+    ref = stability(tr, "floquet", StabilitySettings(integrator=RK4(steps_per_cycle=128)))
+    assert new.extra == {"floquet_integrator": "magnus6", "floquet_steps_per_rev": 128}
+    assert ref.extra["floquet_steps_per_rev"] > 7000
+    by = {(m.label, m.order): m for m in ref.modes}
+    assert len(by) == len(ref.modes) == len(new.modes)
+    low = [m for m in new.modes if m.frequency_per_rev < 6]
+    assert len(low) >= 6
+    for m in low:
+        r = by[m.label, m.order]
+        assert m.frequency_per_rev == pytest.approx(r.frequency_per_rev, rel=1e-6)
+        assert m.real_part_per_s == pytest.approx(r.real_part_per_s, rel=1e-6)
+    # the fast in-plane modes (up to 59/rev), resolved to the same branches
+    for m in new.modes:
+        assert m.frequency_per_rev == pytest.approx(
+            by[m.label, m.order].frequency_per_rev, rel=1e-6
+        )
+
+
+def test_magnus_step_floor_resolves_stiff_lag_damper_roots():
+    # The articulated example's lag damper gives real roots to -44000 1/s; the default
+    # keeps 2 Magnus steps per 2 pi / |lambda|max (896/rev here).  Doubling that moves the
+    # modes below 6/rev by less than 1e-8 (RK4 at 28660 steps/rev agrees to 1e-10,
+    # docs/bundled-rotors.md); without the floor, 128 steps are off by about 1e-4 1/s.
+    # The root near -250 1/s (multiplier ~1e-15, at round-off for any integrator) is left out.
+    tr = trim(load_rotor("articulated-example"), FlightCondition(advance_ratio=0.2, shaft_tilt_deg=4.0),
+              WindTunnelTrim(thrust=25000.0), settings=TrimSettings(harmonics=4))  # fmt: skip
+    runs = {
+        k: stability(tr, "floquet", StabilitySettings(integrator=Magnus(steps_per_cycle=k)))
+        for k in (2, 4, 0)
+    }
+    assert runs[2].extra["floquet_steps_per_rev"] > 800
+    by = {k: {(m.label, m.order): m for m in r.modes} for k, r in runs.items()}
+    low = [m for m in runs[2].modes if m.frequency_per_rev < 6 and m.real_part_per_s > -100]
+    assert len(low) >= 5
+    worst_floorless = 0.0
+    for m in low:
+        fine, floorless = by[4][m.label, m.order], by[0][m.label, m.order]
+        assert abs(fine.real_part_per_s - m.real_part_per_s) < 1e-8 * abs(m.real_part_per_s)
+        assert fine.frequency_per_rev == pytest.approx(m.frequency_per_rev, rel=1e-8)
+        worst_floorless = max(worst_floorless, abs(floorless.real_part_per_s - m.real_part_per_s))
+    assert worst_floorless > 1e-5
 
 
 def test_dynamic_inflow_collective_flap_matches_hand_built_system():
