@@ -34,7 +34,7 @@ from .aero.tiploss import EffectiveRadius, PrandtlTipLoss
 from .definition import RotorDefinition
 from .operating_point import OperatingPoint
 from .structure.beam import BeamModel, StructureSettings, build_beam
-from .structure.linearize import inputs_read
+from .structure.linearize import nodal_jacobians
 
 
 @dataclass(frozen=True)
@@ -165,19 +165,7 @@ class RotorModel:
         beam = self.beam
         z = beam._kinematics(q, qd, qdd)
         dz = beam._input_derivatives(q, qd, qdd)
-        read = inputs_read(lambda zz: self._disk_density(zz, psi, op), z)
-        out = {}
-        for x in ("q", "qd", "qdd"):
-            total = 0.0
-            for name, e in dz[x].items():
-                if name not in read:
-                    continue
-                zc = dict(z)
-                zc[name] = z[name] + 1j * 1e-30
-                dens = self._disk_density(zc, psi, op).imag / 1e-30
-                total = total + np.einsum("...nc,...kn->...ck", dens, e)
-            out[x] = total
-        return out
+        return nodal_jacobians(lambda zz: self._disk_density(zz, psi, op), z, dz)
 
     # --- section loads ------------------------------------------------------------------
     def airloads(self, z, ang, angd, angdd, psi, op):
@@ -320,20 +308,7 @@ class RotorModel:
         beam = self.beam
         z = beam._kinematics(q, qd, qdd)
         dz = beam._input_derivatives(q, qd, qdd)
-        h = 1e-30
-        read = inputs_read(lambda zz: self._load_density(zz, psi, op), z)
-        out = {}
-        for x in wrt:
-            total = 0.0
-            for name, e in dz[x].items():
-                if name not in read:
-                    continue
-                zc = dict(z)
-                zc[name] = z[name] + 1j * h
-                dens = self._load_density(zc, psi, op).imag / h  # (..., nodes, 6)
-                total = total + np.einsum("...nc,...kn->...ck", dens, e)
-            out[x] = total
-        return out
+        return nodal_jacobians(lambda zz: self._load_density(zz, psi, op), z, dz, wrt)
 
     def _load_density(self, z, psi, op):
         """Per-node aerodynamic + D'Alembert loads and their moments about the root (..., nodes, 6).

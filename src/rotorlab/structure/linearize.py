@@ -66,3 +66,29 @@ def inputs_read(fun, z: dict) -> set:
     recorder = _RecordingDict(z)
     fun(recorder)
     return recorder.read
+
+
+def nodal_jacobians(fun, z: dict, dz: dict, wrt=("q", "qd", "qdd")) -> dict:
+    """Exact ``d fun / dx`` of a pointwise density of the nodal inputs ``z``.
+
+    ``fun(z) -> (..., nodes, c)`` (e.g. root-load densities); ``dz[x][b]`` is
+    ``dz_b/dx`` as ``(..., n_dof, nodes)``.  Each input ``fun`` reads (and some ``x``
+    moves) is perturbed by complex step once, however many ``x`` it enters, and the
+    result is assembled as ``sum_b (df/dz_b)^T (dz_b/dx)^T`` by matrix products.
+
+    Returns ``{x: (..., c, n_dof)}``.
+    """
+    read = inputs_read(fun, z) & {b for x in wrt for b in dz[x]}
+    deriv = {}
+    for name in sorted(read):
+        zc = dict(z)
+        zc[name] = z[name] + 1j * _H
+        deriv[name] = np.swapaxes(fun(zc).imag / _H, -1, -2)  # (..., c, nodes)
+    out = {}
+    for x in wrt:
+        total = 0.0
+        for name, e in dz[x].items():
+            if name in deriv:
+                total = total + deriv[name] @ np.swapaxes(e, -1, -2)
+        out[x] = total
+    return out
