@@ -161,9 +161,9 @@ def solve_harmonic_balance(
         x, xd, xdd = samples(Qc)
         jac = jacobians(x, xd, xdd, pc[None, :])
         A = (
-            np.einsum("ak,kij,kb->aibj", P, jac["q"], E)
-            + rate * np.einsum("ak,kij,kb->aibj", P, jac["qd"], ED)
-            + rate**2 * np.einsum("ak,kij,kb->aibj", P, jac["qdd"], EDD)
+            np.einsum("ak,kij,kb->aibj", P, jac["q"], E, optimize=True)
+            + rate * np.einsum("ak,kij,kb->aibj", P, jac["qd"], ED, optimize=True)
+            + rate**2 * np.einsum("ak,kij,kb->aibj", P, jac["qdd"], EDD, optimize=True)
         )
         A = (A / scale[None, :, None, None]).reshape(nc * n_dof, nc * n_dof)
         if not n_p:

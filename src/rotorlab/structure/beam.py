@@ -286,17 +286,18 @@ class BeamModel:
         out = {}
         for x in wrt:
             J = np.zeros((*batch, n, n))
-            rows = 0
-            for g in ("lag", "flap", "torsion"):
-                for a, basis in self._outputs[g]:
-                    G = 0.0
-                    for b, e in dz[x].items():
-                        d = deriv.get(b, {}).get(a)
-                        if d is not None:
-                            G = G + d[..., None, :] * e
-                    if not np.isscalar(G):
-                        J[..., rows : rows + basis.shape[0], :] += np.swapaxes(G @ basis.T, -1, -2)
-                rows += self._outputs[g][0][1].shape[0]
+            for b, e in dz[x].items():
+                d = deriv.get(b)
+                if not d:
+                    continue
+                # rows of every test function weighted by df_a/dz_b, then one product
+                # with dz_b/dx: J += (sum_a B_a diag(df_a/dz_b)) (dz_b/dx)^T
+                H = np.zeros((*batch, n, self.r.size))
+                for rows, terms in self._output_rows:
+                    for a, basis in terms:
+                        if a in d:
+                            H[..., rows, :] += basis * d[a][..., None, :]
+                J += H @ np.swapaxes(e, -1, -2)
             out[x] = J
         if self._root_spring_matrix is not None and "q" in out:
             out["q"] = out["q"] + self._root_spring_matrix.T
@@ -472,6 +473,12 @@ class BeamModel:
         if "pitch_flap" in b:  # the pitching moment's work through delta theta = -tan(d3) d beta
             out["flap"].append(("f_p", b["pitch_flap"]))
         return out
+
+    @cached_property
+    def _output_rows(self) -> tuple:
+        """``(row slice, [(force name, basis), ...])`` of each coordinate group."""
+        sl = self.slices
+        return tuple((sl[g], self._outputs[g]) for g in ("lag", "flap", "torsion"))
 
     @cached_property
     def _embedded(self) -> dict:
@@ -874,9 +881,9 @@ def _slope(sec, name, r, h=1e-7):
 
 def _quadratic(a, h, b):
     """``sum_jk a_j h[j, k, n] b_k`` (..., n): foreshortening integrals of modal amplitudes."""
-    return np.einsum("...j,jkn,...k->...n", a, h, b)
+    return np.einsum("...j,jkn,...k->...n", a, h, b, optimize=True)
 
 
 def _contract(h, a):
     """``sum_k h[j, k, n] a_k`` (..., j, n); ``h`` is symmetric in ``j, k``."""
-    return np.einsum("jkn,...k->...jn", h, a)
+    return np.einsum("jkn,...k->...jn", h, a, optimize=True)
