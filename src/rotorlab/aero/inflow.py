@@ -169,6 +169,9 @@ class TabulatedInflow:
         if n % 2 == 0:
             weight[-1] = 1.0  # the Nyquist term enters once (cos only)
         object.__setattr__(self, "_coef", coef * weight[:, None])
+        # The table is frozen and a trim evaluates it at the same stations and
+        # collocation azimuths in every Newton iteration: keep those evaluations.
+        object.__setattr__(self, "_evaluated", {})
 
     @property
     def mean(self) -> float:
@@ -178,6 +181,18 @@ class TabulatedInflow:
         return float(np.trapezoid(a0 * x, x) / np.trapezoid(x, x))
 
     def _at(self, x, psi, derivative=False):
+        """The interpolant (or its ``psi`` rate) at ``x, psi``; read-only, cached per grid."""
+        key = (x.shape, x.tobytes(), psi.shape, psi.tobytes(), derivative)
+        out = self._evaluated.get(key)
+        if out is None:
+            out = self._interpolate(x, psi, derivative)
+            out.setflags(write=False)
+            if len(self._evaluated) >= 32:
+                self._evaluated.clear()
+            self._evaluated[key] = out
+        return out
+
+    def _interpolate(self, x, psi, derivative):
         out = 0.0
         for k, ck in enumerate(self._coef):
             cx = np.interp(x, self.x, ck.real) + 1j * np.interp(x, self.x, ck.imag)
