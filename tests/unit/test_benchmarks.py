@@ -150,3 +150,12 @@ def test_blas_threads_benchmark_smoke():
     """The dense solve timed on the default BLAS threads and on one (same answer inside)."""
     res = _load("bench_blas_threads").run(n=120, repeat=1, min_s=0.005)
     assert res["best_s"]["one_thread"] > 0 and res["speedup_one_thread"] > 0, res
+
+
+def test_trim_jacobian_benchmark_smoke():
+    mod = _load("bench_jacobian")
+    res = mod.run(smoke=True, repeat=1)
+    assert res["newton_iterations"] >= 1 and res["jacobians_s"] > 0, res
+    # compared with itself the results agree exactly
+    same = mod.compare(res, res)
+    assert same["max_relative_difference"] == 0.0, same

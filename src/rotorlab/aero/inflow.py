@@ -181,7 +181,7 @@ class TabulatedInflow:
         return float(np.trapezoid(a0 * x, x) / np.trapezoid(x, x))
 
     def _at(self, x, psi, derivative=False):
-        """The interpolant (or its ``psi`` rate) at ``x, psi``; read-only, cached per grid."""
+        """Evaluate the interpolant (or its ``psi`` rate) at ``x, psi``; read-only, cached per grid."""
         key = (x.shape, x.tobytes(), psi.shape, psi.tobytes(), derivative)
         out = self._evaluated.get(key)
         if out is None:
