@@ -381,7 +381,7 @@ def test_magnus_default_matches_converged_rk4_on_seed_cases(name, mu, tilt):
 
 
 def test_magnus_step_floor_resolves_stiff_lag_damper_roots():
-    # The articulated example's lag damper gives real roots to -44000 1/s; the default
+    # The articulated example's lag damper gives real roots to -19900 1/s; the default
     # keeps 2 Magnus steps per 2 pi / |lambda|max (896/rev here).  Doubling that moves the
     # modes below 6/rev by less than 1e-8 (RK4 at 28660 steps/rev agrees to 1e-10,
     # docs/bundled-rotors.md); without the floor, 128 steps are off by about 1e-4 1/s.

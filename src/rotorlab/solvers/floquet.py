@@ -178,8 +178,9 @@ class Magnus:
         Minimum steps per period; set by the harmonic content of ``A(t)``.
     steps_per_cycle : float
         Steps per cycle of the fastest mode; the count is raised to meet it.  The default
-        2 keeps ``h |lambda|max <= pi``, the bound below which the Magnus series of one
-        step can converge (Moan & Niesen, Found. Comput. Math. 8, 2008).
+        2 keeps ``h |lambda|max <= pi``, an empirical rule (tested on stiff lag-damper
+        roots; Moan & Niesen's convergence condition, Found. Comput. Math. 8, 2008, is the
+        stronger ``int ||A|| dt < pi`` over a step, which stiff blade systems do not meet).
     """
 
     order: int = 6
