@@ -5,7 +5,10 @@ hover at T = 25 kN (the same as ``rotorlab morph ROTOR`` and ``rotorlab morph RO
 --thrust 25000 --stability``), its fraction of the 5 deg requirement and the three least
 damped modes below 6/rev of the actuated blade in hover (Floquet, default
 discretization); then Delta theta of ``bo105-morph-masses`` in hover against the
-vertical offset of its point masses.  With ``--fixes``, also what the forward-flight
+vertical offset of its point masses; then the MRF alone (``bo105-morph-mrf75``) at the
+flap-stiffness factors of both readings of the seed's "K_MRF equal to 65 % / 75 % of the
+initial stiffness" (factors 0.65 / 0.75 if it is the stiffness left, 0.35 / 0.25 if it is
+the reduction).  With ``--fixes``, also what the forward-flight
 fixes that act in hover moved: two of the variants with one fix undone at a time (the
 patches of scripts/seed_fix_effects.py; nothing in the package changes).  With
 ``--verification``, the largest relative errors of the tip deflection and slope in the
@@ -37,6 +40,13 @@ ROTORS = (
     "bo105-smart-hover-redesign-m025",
 )
 OFFSETS_M = (0.0, 0.010, 0.020, 0.033)
+# (seed's K_MRF, reading, flap-stiffness factor over the MRF zone)
+MRF_READINGS = (
+    ("65 %", "stiffness left", 0.65),
+    ("75 %", "stiffness left", 0.75),
+    ("65 %", "reduction", 0.35),
+    ("75 %", "reduction", 0.25),
+)
 
 
 def variants_table():
@@ -69,6 +79,20 @@ def offset_table():
         )
         res = morph(rotor, thrust=THRUST)
         print(f"| {1000 * z:g} | {res.delta_theta_deg:+.3f} |", flush=True)
+
+
+def mrf_table():
+    """Print Delta theta of the MRF alone at the factors of both readings of K_MRF."""
+    base = load_rotor("bo105-morph-mrf75")
+    print("\n| seed's K_MRF | read as | stiffness factor | Delta theta, vacuum "
+          "| Delta theta, T = 25 kN |")  # fmt: skip
+    print("|---|---|---|---|---|")
+    for k_mrf, reading, factor in MRF_READINGS:
+        zones = [z.model_copy(update={"stiffness_factor": factor}) for z in base.mrf_zones]
+        rotor = base.model_copy(update={"mrf_zones": zones})
+        vac, hov = morph(rotor), morph(rotor, thrust=THRUST)
+        print(f"| {k_mrf} | {reading} | {factor:g} | {vac.delta_theta_deg:+.3f} "
+              f"| {hov.delta_theta_deg:+.3f} |", flush=True)  # fmt: skip
 
 
 def _hover_variants():
@@ -134,6 +158,7 @@ if __name__ == "__main__":
     args = ap.parse_args()
     variants_table()
     offset_table()
+    mrf_table()
     if args.fixes:
         fixes_table()
     if args.verification:
