@@ -37,7 +37,8 @@ SEED = ((0.15, 2.0), (0.25, 4.0))
 INFLOW = ((0.0, 0.0), (0.15, 2.0), (0.25, 4.0))
 TREND = (*INFLOW, (0.3, 5.0))
 MAX_FREQUENCY = 6.0  # per rev
-# The seed's "nondimensional damping" of its three least damped modes (its tables 1-2).
+# The seed's "nondimensional damping" of its three least damped modes (its tables 1-2);
+# best read as damping ratios in percent (docs/study.md, "Damping units").
 SEED_VALUES = {
     ("bo105-baseline", 0.15): "-0.73, -2.02, -3.66",
     ("bo105-smart", 0.15): "-0.43, -1.69, -3.7",
@@ -81,7 +82,7 @@ def coordinate_modes(result, label, order):
 def lowest_table():
     """Print table 1: the three least damped Floquet modes below 6/rev, with the MBC range."""
     print("| mu | rotor | least damped | second | third "
-          "| seed, linear inflow (its table 1-2, unit not stated) |")  # fmt: skip
+          "| seed, linear inflow (its table 1-2; damping ratio in %, docs/study.md) |")  # fmt: skip
     print("|---|---|---|---|---|---|")
     for mu, tilt in SEED:
         for name in ROTORS:
