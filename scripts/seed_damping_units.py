@@ -34,23 +34,6 @@ from concurrent.futures import ProcessPoolExecutor
 ROTORS = ("bo105-baseline", "bo105-smart")
 INFLOWS = ("linear", "free-wake")
 MAX_FREQUENCY = 6.0  # per rev
-# The seed's tables 1 (mu = 0.15) and 2 (mu = 0.25), "lowest nondimensional damping",
-# rows from the least damped down; columns linear inflow without / with masses, free-wake
-# inflow without / with masses.
-SEED_TABLES = {
-    0.15: {
-        ("linear", "bo105-baseline"): (-0.73, -2.02, -3.66),
-        ("linear", "bo105-smart"): (-0.43, -1.69, -3.70),
-        ("free-wake", "bo105-baseline"): (-1.69, -2.29, -3.79),
-        ("free-wake", "bo105-smart"): (-0.91, -1.81, -3.77),
-    },
-    0.25: {
-        ("linear", "bo105-baseline"): (-0.78, -2.04, -3.60),
-        ("linear", "bo105-smart"): (-0.44, -1.66, -3.76),
-        ("free-wake", "bo105-baseline"): (-1.80, -2.00, -3.81),
-        ("free-wake", "bo105-smart"): (-1.02, -1.60, -3.75),
-    },
-}
 READINGS = ("1/s", "100 Re/Omega", "zeta %")
 
 
@@ -155,7 +138,11 @@ def _key(case):
 
 
 def _seed(case):
-    return SEED_TABLES[case["advance_ratio"]][case["inflow"], case["rotor"]]
+    """The seed's row of this case (``rotorlab.results.seed_tables``, typed once)."""
+    from rotorlab.results.seed_tables import seed_dampings
+
+    role = ("baseline", "smart")[ROTORS.index(case["rotor"])]
+    return seed_dampings(case["advance_ratio"], case["inflow"], role)
 
 
 def _name(m):

@@ -289,7 +289,7 @@ def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None
         "wall_time_s": time.perf_counter() - t0,
         "workers": workers,
     }
-    if study.kind == "forward-flight":
+    if study.kind == "forward-flight" and study.seed_claims:
         from ..results.claims import seed_claims
 
         out["seed_claims"] = seed_claims(out)

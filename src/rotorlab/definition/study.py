@@ -9,6 +9,11 @@ problem reported with its field).  Two kinds:
   ``hover_thrust`` and its morphing ``Delta theta`` measured against its non-actuated
   self (``rotorlab.analyses.morph``).
 
+A forward-flight study that reproduces the seed paper sets ``seed_claims = true``: its
+results then carry the seed-claims table (``rotorlab.results.claims``, first rotor the
+baseline, second the smart one) and its report the seed's numbers beside ours.  A
+user's own study leaves it out (default false) and gets neither.
+
 Rotors are bundled names or files relative to the study file.
 """
 
@@ -77,6 +82,7 @@ class StudyDefinition(DefinitionModel):
     stability: StabilityOptions | None = StabilityOptions()
     hover_thrust: Positive | None = None
     numerics: Numerics = Numerics()
+    seed_claims: bool = False
 
     @model_validator(mode="after")
     def _kind_needs(self):
@@ -87,6 +93,9 @@ class StudyDefinition(DefinitionModel):
                 raise ValueError("a forward-flight study needs a [target] (thrust, moments)")
         elif self.hover_thrust is None:
             raise ValueError("a hover-morphing study needs hover_thrust (N)")
+        if self.seed_claims and self.kind != "forward-flight":
+            raise ValueError("seed_claims = true is only for a forward-flight study "
+                             "(the seed's claims are about forward flight)")  # fmt: skip
         if len(set(self.rotors)) != len(self.rotors):
             raise ValueError(f"rotors are listed twice: {self.rotors}")
         return self
