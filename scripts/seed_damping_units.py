@@ -138,7 +138,7 @@ def _key(case):
 
 
 def _seed(case):
-    """The seed's row of this case (``rotorlab.results.seed_tables``, typed once)."""
+    """Return the seed's row of this case (``rotorlab.results.seed_tables``, typed once)."""
     from rotorlab.results.seed_tables import seed_dampings
 
     role = ("baseline", "smart")[ROTORS.index(case["rotor"])]

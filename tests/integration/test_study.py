@@ -29,6 +29,8 @@ def test_bundled_studies_load():
          "hover_thrust"),
         ('name = "x"\nkind = "hover-morphing"\nrotors = ["a"]\nhover_thrust = 1.0\nspeed = 1\n',
          "speed"),
+        ('name = "x"\nkind = "hover-morphing"\nrotors = ["a"]\nhover_thrust = 1.0\n'
+         "seed_claims = true\n", "seed_claims"),
     ],
 )  # fmt: skip
 def test_bad_study_files_name_the_field(tmp_path, text, field):
@@ -75,6 +77,56 @@ def test_report_is_self_contained(smoke_study):
     assert not re.search(r"""(src|href)=["']?https?:""", page)
     assert page.count("data:image/png;base64,") == 7
     assert page.count("<tr>") > 10 and "Seed claims vs this run" in page
+
+
+def test_claims_table_and_csv_carry_unit_meaning_and_explanation(smoke_study):
+    """Statement, seed's value, ours, unit, meaning, verdict, explanation: page and CSV."""
+    rows = list(csv.DictReader((smoke_study / "seed_claims.csv").open()))
+    assert len(rows) == 10
+    assert {"claim", "seed_value", "measured", "unit", "meaning", "agrees", "link"} <= set(rows[0])
+    assert all(r["unit"] and r["meaning"] and r["link"].startswith("docs/study.md#") for r in rows)
+    page = (smoke_study / "report.html").read_text()
+    for head in ("seed's value", "unit", "what the number is", "verdict", "explanation"):
+        assert head in page, head
+    assert "docs/study.md#damping-units" in page
+
+
+def test_damping_table_in_the_seeds_layout_and_units(smoke_study):
+    """Rank x (inflow x rotor) per mu, zeta in %, the seed's value beside ours, 1/s small."""
+    from rotorlab.results.seed_tables import SEED_DAMPING_TABLES
+
+    page = (smoke_study / "report.html").read_text()
+    assert "the seed's table 1" in page and "the seed's table 2" in page
+    for table in SEED_DAMPING_TABLES.values():
+        for values in table.values():
+            for v in values:
+                assert f"seed {v:.2f}" in page
+    res = json.loads((smoke_study / "results.json").read_text())
+    c = next(c for c in res["cases"] if c["inflow"] == "free-wake")
+    m = c["dampings"][0]
+    assert f"{-100 * m['damping_ratio']:.2f} %" in page
+    assert f"<small>{m['real_part_per_s']:.3f} 1/s" in page
+
+
+def test_a_users_study_has_no_seed_claims(tmp_path):
+    """A forward-flight study without ``seed_claims`` gets no claims, CSV or seed values."""
+    from rotorlab.cli import main
+
+    path = tmp_path / "mine.toml"
+    path.write_text(
+        'name = "mine"\nkind = "forward-flight"\nrotors = ["bo105-baseline"]\n'
+        "[[flights]]\nadvance_ratio = 0.15\nshaft_tilt_deg = 2.0\n"
+        "[target]\nthrust = 25000.0\nroll_moment = 10.0\npitch_moment = 10.0\n"
+        "[numerics]\nharmonics = 3\n"
+    )
+    out = tmp_path / "out"
+    assert main(["study", str(path), "-o", str(out), "--workers", "1"]) == 0
+    res = json.loads((out / "results.json").read_text())
+    assert len(res["cases"]) == 1 and "seed_claims" not in res
+    assert not (out / "seed_claims.csv").exists() and (out / "dampings.csv").exists()
+    page = (out / "report.html").read_text()
+    assert "Seed claims" not in page and "seed -" not in page and "with masses" not in page
+    assert "Lowest dampings, mu = 0.15" in page and " %" in page
 
 
 def test_report_only_rebuilds_from_results(smoke_study, tmp_path):

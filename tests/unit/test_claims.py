@@ -44,3 +44,31 @@ def test_lag_is_judged_by_magnitude_and_phase_wraps():
     assert v["No phase shift of the flap response"] is True
     assert v["Out-of-plane 4/rev hub force about 4 times the baseline"] is False
     assert v["Linear inflow predicts lower dampings than the free wake"] is None  # no FW cases
+
+
+def test_every_claim_states_its_unit_meaning_and_explanation():
+    """Each claim says the seed's value, the unit, what the number is and where it is explained."""
+    claims = seed_claims({"cases": [_case("b", -0.02, 0.04, 10.0), _case("s", -0.02, 0.04, 10.0)]})
+    assert len(claims) == 10
+    for c in claims:
+        assert c["seed_value"] and c["unit"] and c["meaning"], c["claim"]
+        assert c["link"].startswith("docs/study.md#"), c["claim"]
+    units = {c["claim"]: c["unit"] for c in claims}
+    assert units["Out-of-plane 4/rev hub force about 4 times the baseline"] == "ratio"
+    assert units["Tip flap amplitude up about 30 % at mu = 0.25"] == "%"
+    assert units["No phase shift of the flap response"] == "deg"
+
+
+def test_claim_links_name_sections_of_the_study_docs():
+    """The anchors are those of docs/study.md's headings (GitHub's slugs)."""
+    import re
+    from pathlib import Path
+
+    doc = Path(__file__).parents[2] / "docs" / "study.md"
+    slugs = {
+        re.sub(r"[^a-z0-9 -]", "", h.lower()).replace(" ", "-")
+        for h in re.findall(r"^#+ (.+)$", doc.read_text(), flags=re.M)
+    }
+    claims = seed_claims({"cases": [_case("b", -0.02, 0.04, 10.0), _case("s", -0.02, 0.04, 10.0)]})
+    for c in claims:
+        assert c["link"].split("#", 1)[1] in slugs, c["link"]

@@ -4,6 +4,13 @@ Each claim is measured from ``results.json`` (never typed): the smart rotor (the
 second rotor) against the baseline (its first), for every inflow the study ran.  Where a
 claim is qualitative ("slightly", "almost unchanged") the band it is judged by is stated
 with it.  A claim the study has no cases for is reported as not measured.
+
+Each claim carries the seed's statement (``claim``, ``seed``: its words and figures), the
+seed's value (``seed_value``), ours (``measured``, ``values``), the ``unit`` and what the
+number is (``meaning``: "smart / baseline", "smart minus baseline, deg"), the verdict
+(``agrees``, judged by ``band``) and ``link``: where the explanation is, a path in the
+project's documentation with its section anchor (the report lives in an output folder,
+so it shows the reference as text).
 """
 
 from __future__ import annotations
@@ -35,10 +42,16 @@ def _pairs(results, mu=None):
     return out
 
 
-def _claim(claim, seed, pairs, measure, judge, band):
+CLAIMS_DOC = "docs/study.md#the-seeds-claims-against-this-run"
+LOADS_DOC = "docs/study.md#why-the-vibratory-load-claims-disagree"
+DAMPING_DOC = "docs/study.md#damping-units"
+
+
+def _claim(claim, seed, pairs, measure, judge, band, *, seed_value, unit, meaning, link):
+    about = {"seed_value": seed_value, "unit": unit, "meaning": meaning, "link": link}
     if not pairs:
         return {"claim": claim, "seed": seed, "measured": "not measured (no cases)",
-                "agrees": None, "band": band}  # fmt: skip
+                "values": {}, "agrees": None, "band": band, **about}  # fmt: skip
     values = [(label, measure(b, s)) for label, b, s in pairs]
     agrees = all(judge(v) for _, v in values)
     return {
@@ -48,6 +61,7 @@ def _claim(claim, seed, pairs, measure, judge, band):
         "values": {label: v for label, v in values},
         "agrees": bool(agrees),
         "band": band,
+        **about,
     }
 
 
@@ -85,6 +99,10 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: v < 0.5,
             "largest control change < 0.5 deg",
+            seed_value="about 0",
+            unit="deg",
+            meaning="largest |smart - baseline| of the three controls, deg",
+            link=CLAIMS_DOC,
         ),
         _claim(
             "Mean tip lag deflection up about 30 % at mu = 0.25",
@@ -95,6 +113,10 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: 15 <= v <= 45,
             "change of the mean tip lag magnitude in +15 .. +45 %",
+            seed_value="+30",
+            unit="%",
+            meaning="|smart| / |baseline| - 1 of the mean tip lag, %",
+            link=LOADS_DOC,
         ),
         _claim(
             "Tip flap amplitude up about 30 % at mu = 0.25",
@@ -105,6 +127,10 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: 15 <= v <= 45,
             "change of the tip flap half peak-to-peak in +15 .. +45 %",
+            seed_value="+30",
+            unit="%",
+            meaning="smart / baseline - 1 of the tip flap amplitude, %",
+            link=LOADS_DOC,
         ),
         _claim(
             "Torsion unchanged",
@@ -119,6 +145,10 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: abs(v[0]) < 0.1 and abs(v[1]) < 10,
             "tip twist mean within 0.1 deg and amplitude within 10 %",
+            seed_value="0, 0",
+            unit="deg, %",
+            meaning="tip twist mean: smart - baseline, deg; amplitude: smart / baseline - 1, %",
+            link=LOADS_DOC,
         ),
         _claim(
             "No phase shift of the flap response",
@@ -129,6 +159,10 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: abs(v) < 10,
             "1/rev tip flap phase within 10 deg",
+            seed_value="0",
+            unit="deg",
+            meaning="smart - baseline 1/rev tip flap phase, deg",
+            link=CLAIMS_DOC,
         ),
         _claim(
             "In-plane 4/rev hub forces slightly reduced",
@@ -139,6 +173,10 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: 0.8 <= v < 1.0,
             "smart / baseline in [0.8, 1.0)",
+            seed_value="slightly below 1",
+            unit="ratio",
+            meaning="smart / baseline 4/rev in-plane hub force",
+            link=LOADS_DOC,
         ),
         _claim(
             "Out-of-plane 4/rev hub force about 4 times the baseline",
@@ -150,6 +188,10 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: 3.0 <= v <= 5.0,
             "smart / baseline in [3, 5]",
+            seed_value="4",
+            unit="ratio",
+            meaning="smart / baseline 4/rev out-of-plane hub force",
+            link=LOADS_DOC,
         ),
         _claim(
             "4/rev hub moments only slightly changed",
@@ -160,6 +202,10 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: 0.8 <= v <= 1.25,
             "smart / baseline in [0.8, 1.25]",
+            seed_value="about 1",
+            unit="ratio",
+            meaning="smart / baseline 4/rev in-plane hub moment",
+            link=LOADS_DOC,
         ),
         _claim(
             "Masses slightly lower the lowest damping; everything stays stable",
@@ -168,6 +214,10 @@ def seed_claims(results: dict) -> list[dict]:
             lambda b, s: (_least(s), _least(b)),
             lambda v: v[1] < v[0] < 0,
             "least-damped real part (1/s): baseline < smart < 0",
+            seed_value="smart closer to 0 than baseline, both < 0",
+            unit="1/s",
+            meaning="least-damped real part: smart, baseline",
+            link=DAMPING_DOC,
         ),
     ]
     rotors, cases = _index(results)
@@ -185,6 +235,10 @@ def seed_claims(results: dict) -> list[dict]:
             lambda lin, fw: (_least(lin), _least(fw)),
             lambda v: v[1] < v[0],
             "least-damped real part (1/s): linear closer to zero than free wake",
+            seed_value="linear closer to 0 than free wake",
+            unit="1/s",
+            meaning="least-damped real part: linear, free wake",
+            link=DAMPING_DOC,
         )
     )
     return out

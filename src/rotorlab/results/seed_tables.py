@@ -29,7 +29,7 @@ SEED_TABLE_NUMBER = {0.15: 1, 0.25: 2}
 
 
 def seed_dampings(advance_ratio: float, inflow: str, role: str):
-    """The seed's three values for one case (``role`` "baseline" or "smart"), or None."""
+    """Return the seed's three values for one case (``role`` "baseline" or "smart"), or None."""
     for mu, table in SEED_DAMPING_TABLES.items():
         if abs(mu - advance_ratio) < 1e-9:
             return table.get((inflow, role))

@@ -22,6 +22,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .seed_tables import SEED_TABLE_NUMBER, seed_dampings
+
 _COLORS = {0: "tab:blue", 1: "tab:red", 2: "tab:green", 3: "tab:purple"}
 _STYLES = {"linear": "-", "free-wake": "--"}
 
@@ -49,6 +51,11 @@ def _cases_at(results, mu):
 
 def _label(c):
     return f"{c['rotor']} ({c['inflow']})"
+
+
+# The claims' columns, in the report's order (``seed_claims.csv`` carries the same).
+CLAIM_COLUMNS = ("claim", "seed", "seed_value", "measured", "unit", "meaning", "band",
+                 "agrees", "link")  # fmt: skip
 
 
 # --- CSV ---------------------------------------------------------------------------------
@@ -94,10 +101,10 @@ def write_csv(results: dict, folder: Path) -> list[Path]:
     if damp:
         paths.append(_write_rows(folder / "dampings.csv", damp))
     paths.append(_write_rows(folder / "tip_deflections.csv", tips))
-    paths.append(_write_rows(folder / "seed_claims.csv", [
-        {k: c[k] for k in ("claim", "seed", "measured", "agrees", "band")}
-        for c in results.get("seed_claims", [])
-    ]))  # fmt: skip
+    if "seed_claims" in results:  # only a study that declares the seed's claims
+        paths.append(_write_rows(folder / "seed_claims.csv", [
+            {k: c.get(k, "") for k in CLAIM_COLUMNS} for c in results["seed_claims"]
+        ]))  # fmt: skip
     return paths
 
 
@@ -250,7 +257,7 @@ h1{font-size:1.5em} h2{font-size:1.2em;border-bottom:1px solid #ccc;margin-top:2
 table{border-collapse:collapse;margin:1em 0;font-size:0.85em}
 td,th{border:1px solid #bbb;padding:3px 7px;text-align:right}
 th{background:#eee} td.l,th.l{text-align:left}
-.yes{background:#dfd} .no{background:#fdd} .na{background:#eee}
+small{color:#555} .yes{background:#dfd} .no{background:#fdd} .na{background:#eee}
 figure{margin:1em 0} figcaption{font-size:0.9em;color:#444}
 img{max-width:100%}
 """
@@ -382,10 +389,14 @@ def render_html(results: dict, folder: Path, figures: dict[str, Path]) -> str:
             out.append(_img(figures[f"tip_deflections_{tag}"], _reading_tips(cases)))
             out.append(_img(figures[f"hub_loads_4rev_{tag}"], _reading_loads(cases)))
             if any(c.get("dampings") for c in cases):
-                out.append(f"<h3>Lowest dampings, mu = {mu:.2f} (the seed's table layout)</h3>")
-                out.append(_damping_table(cases))
-        out.append("<h2>Seed claims vs this run</h2>")
-        out.append(_claims_table(results.get("seed_claims", [])))
+                seed = "seed_claims" in results
+                number = SEED_TABLE_NUMBER.get(round(mu, 6)) if seed else None
+                of = f", the seed's table {number}" if number else ""
+                out.append(f"<h3>Lowest dampings, mu = {mu:.2f} (the seed's layout{of})</h3>")
+                out.append(_damping_table(cases, _rotor_names(results), seed))
+        if "seed_claims" in results:  # only a study that declares the seed's claims
+            out.append("<h2>Seed claims vs this run</h2>")
+            out.append(_claims_table(results["seed_claims"]))
     if results.get("failed_cases"):
         out.append("<h2>Failed cases</h2>")
         out.append(_table(["rotor", "advance ratio", "inflow", "error"],
@@ -396,33 +407,84 @@ def render_html(results: dict, folder: Path, figures: dict[str, Path]) -> str:
     return "\n".join(out)
 
 
-def _damping_table(cases) -> str:
-    header = ["rank"] + [_label(c) for c in cases]
-    n = max(len(c.get("dampings", [])) for c in cases)
+def _damping_table(cases, rotors, seed: bool) -> str:
+    """Return the lowest dampings in the seed's tables 1-2 layout (rows rank, columns case).
+
+    Each cell: the damping ratio in percent, ``zeta = -100 Re/|lambda|`` (negative is
+    stable; the seed's unit, docs/study.md "Damping units"), the seed's value beside it
+    when the study declares the seed's claims, and in small print the real part (1/s),
+    the mode and its frequency.  Ranks are the study's: the least damped by real part.
+    """
+    inflows = [i for i in ("linear", "free-wake") if any(c["inflow"] == i for c in cases)]
+    inflows += sorted({c["inflow"] for c in cases} - set(inflows))
+    by = {(c["inflow"], c["rotor"]): c for c in cases}
+    cols = [(i, r) for i in inflows for r in rotors if (i, r) in by]
+    roles = {r: ("baseline", "smart")[k] for k, r in enumerate(rotors[:2])}
+    head1 = (
+        "<tr><th class='l' rowspan='2'>rank</th>"
+        + "".join(
+            f"<th colspan='{sum(1 for i, _ in cols if i == inflow)}'>"
+            f"{html.escape(inflow)} inflow</th>"
+            for inflow in inflows
+        )
+        + "</tr>"
+    )
+    names = {"baseline": "without masses", "smart": "with masses"}
+    head2 = (
+        "<tr>"
+        + "".join(
+            f"<th>{html.escape(r)}"
+            + (f"<br><small>{names[roles[r]]}</small>" if seed and r in roles else "")
+            + "</th>"
+            for _, r in cols
+        )
+        + "</tr>"
+    )
+    n = max(len(by[k].get("dampings", [])) for k in cols)
     rows = []
     for k in range(n):
-        row = [k + 1]
-        for c in cases:
-            m = c.get("dampings", [])[k] if k < len(c.get("dampings", [])) else None
-            row.append(f"{m['real_part_per_s']:.4f} 1/s ({m['label']}, "
-                       f"{m['frequency_per_rev']:.2f}/rev)" if m else "")  # fmt: skip
-        rows.append(row)
-    return _table(header, rows)
+        cells = [f'<td class="l">{k + 1}</td>']
+        for inflow, r in cols:
+            c = by[inflow, r]
+            d = c.get("dampings", [])
+            if k >= len(d):
+                cells.append("<td></td>")
+                continue
+            m = d[k]
+            zeta = -100.0 * m["damping_ratio"]
+            ref = (
+                seed_dampings(c["advance_ratio"], inflow, roles[r]) if seed and r in roles else None
+            )
+            beside = f" <b>seed {ref[k]:.2f}</b>" if ref and k < len(ref) else ""
+            cells.append(
+                f"<td>{zeta:.2f} %{beside}<br><small>{m['real_part_per_s']:.3f} 1/s, "
+                f"{html.escape(m['label'])} {m['frequency_per_rev']:.2f}/rev</small></td>"
+            )
+        rows.append("<tr>" + "".join(cells) + "</tr>")
+    note = ("<p><small>zeta % = -100 Re/|lambda| (lambda the rotating-frame Floquet exponent; "
+            "negative is stable), the seed's unit; small print: real part in 1/s, mode, "
+            "frequency.  Ranked by real part, as the study keeps them.</small></p>")  # fmt: skip
+    return f"<table>{head1}{head2}{''.join(rows)}</table>{note}"
 
 
 def _claims_table(claims) -> str:
+    verdict = {True: ("yes", "agrees"), False: ("no", "disagrees"), None: ("na", "n/a")}
     rows = []
     for c in claims:
-        verdict = {True: ("yes", "agrees"), False: ("no", "disagrees"), None: ("na", "n/a")}
         cls, word = verdict[c["agrees"]]
+        text = [f"{c['claim']}; the seed: {c['seed']}", c.get("seed_value", ""), c["measured"],
+                c.get("unit", ""), c.get("meaning", ""), c["band"]]  # fmt: skip
         rows.append(
-            f'<tr><td class="l">{html.escape(c["claim"])}</td>'
-            f'<td class="l">{html.escape(c["seed"])}</td>'
-            f'<td class="l">{html.escape(c["measured"])}</td>'
-            f'<td class="l">{html.escape(c["band"])}</td><td class="{cls}">{word}</td></tr>'
+            "<tr>"
+            + "".join(f'<td class="l">{html.escape(str(x))}</td>' for x in text)
+            + f'<td class="{cls}">{word}</td>'
+            + f'<td class="l"><code>{html.escape(c.get("link", ""))}</code></td></tr>'
         )
-    head = ("<tr><th class='l'>claim</th><th class='l'>seed</th><th class='l'>this run</th>"
-            "<th class='l'>judged by</th><th>verdict</th></tr>")  # fmt: skip
+    head = "<tr>" + "".join(
+        f"<th class='l'>{h}</th>"
+        for h in ("the seed's statement", "seed's value", "this run", "unit", "what the number is",
+                  "judged by")
+    ) + "<th>verdict</th><th class='l'>explanation</th></tr>"  # fmt: skip
     return f"<table>{head}{''.join(rows)}</table>"
 
 
