@@ -182,9 +182,7 @@ class BeamModel:
     n_lag: int
     n_flap: int
     n_torsion: int
-    root_springs: tuple
     actuators: tuple = ()
-    attachments: tuple = ()
     shapes: dict | None = None
     restraint: RootRestraint = RootRestraint()
 
@@ -633,10 +631,14 @@ def build_beam(
     fields["ip_w"] = fields["iyy_w"] + fields["izz_w"]
 
     # Centrifugal tension per Omega^2: T(x)/Omega^2 = int_x^R m r dr + sum_k m_k r_k [r_k > x].
+    def first_moment(rr):
+        return sec("mass_per_length", rr) * rr
+
+    total_moment = running_integral(first_moment, [tip], breaks)[0]
+
     def tension_unit_at(x):
-        inboard = running_integral(lambda rr: sec("mass_per_length", rr) * rr, x, breaks)
-        total = running_integral(lambda rr: sec("mass_per_length", rr) * rr, [tip], breaks)[0]
-        return total - inboard + (pm_m * pm_r) @ (pm_r[:, None] > np.asarray(x)[None, :])
+        inboard = running_integral(first_moment, x, breaks)
+        return total_moment - inboard + (pm_m * pm_r) @ (pm_r[:, None] > np.asarray(x)[None, :])
 
     fields["tension_unit"] = np.concatenate([tension_unit_at(rg), np.zeros(n_p)])
 
@@ -676,8 +678,6 @@ def build_beam(
 
         basis[f"h_{kind}"] = running_integral(slopes_squared, r, breaks)
 
-    springs = (restraint.lag_spring, restraint.flap_spring)
-
     # Active SMA tie rods: end couples (point terms at the anchors) and the compression
     # of the section between them (it lowers the tension in the geometric stiffness).
     actuators = []
@@ -710,9 +710,7 @@ def build_beam(
         n_lag=basis["v0"].shape[0],
         n_flap=basis["w0"].shape[0],
         n_torsion=basis["t0"].shape[0],
-        root_springs=springs,
         actuators=tuple(actuators),
-        attachments=attach,
         shapes=shapes,
         restraint=restraint,
     )
@@ -746,11 +744,7 @@ def _shape_functions(rotor, settings, sec, breaks, attach, tension_unit_at, rest
     n_tor = settings.n_torsion
 
     def with_pitch(fn):
-        def torsion(s, k):
-            t = fn(s, 0), fn(s, 1)
-            return with_root_pitch(*t, restraint)[k]
-
-        return torsion
+        return lambda s, k: with_root_pitch(fn(s, k), k, restraint)
 
     if settings.shape_functions == "uniform-cantilever":
 

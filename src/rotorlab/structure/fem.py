@@ -63,14 +63,27 @@ def _local_polynomials(kind: str, degree: int):
     for i, f in enumerate(funcs):
         c = f.coef
         coef[i, : c.size] = c
-    return coef, np.array(slope)
+    slope = np.array(slope)
+    coef.setflags(write=False)
+    slope.setflags(write=False)
+    return coef, slope
+
+
+@cache
+def _derivative_coefficients(kind: str, degree: int, derivative: int) -> np.ndarray:
+    """Monomial coefficients of ``d^k N_i / dt^k`` (n_local, degree + 1 - k), read-only."""
+    coef = _local_polynomials(kind, degree)[0]
+    c = np.polynomial.polynomial.polyder(coef.T, derivative).T if derivative else coef
+    c = np.ascontiguousarray(c)
+    c.setflags(write=False)
+    return c
 
 
 def _shapes(kind, degree, t, h, derivative):
     """``d^k N_i / ds^k`` of the local functions at local ``t`` on elements of length ``h``."""
     coef, slope = _local_polynomials(kind, degree)
     t, h = np.broadcast_arrays(np.asarray(t, float), np.asarray(h, float))
-    c = np.polynomial.polynomial.polyder(coef.T, derivative).T if derivative else coef
+    c = _derivative_coefficients(kind, degree, derivative)
     values = (
         np.polynomial.polynomial.polyval(t, c.T)
         if c.shape[1]

@@ -108,12 +108,15 @@ def hub_bending_basis(n_modes, r, frame, tip, root, attachments=()):
     return tuple(np.where(outboard, x, 0.0) for x in p)
 
 
-def with_root_pitch(t0, t1, restraint: RootRestraint):
-    """Prepend the rigid root-pitch function ``phi = 1`` when a pitch link is flexible."""
+def with_root_pitch(values, derivative: int, restraint: RootRestraint):
+    """Prepend the rigid root-pitch function ``phi = 1`` when a pitch link is flexible.
+
+    ``values`` are the torsion functions' ``derivative``-th derivatives (n_functions, n).
+    """
     if restraint.pitch_link_stiffness is None:
-        return t0, t1
-    n = t0.shape[-1]
-    return np.concatenate([np.ones((1, n)), t0]), np.concatenate([np.zeros((1, n)), t1])
+        return values
+    row = np.full((1, values.shape[-1]), 1.0 if derivative == 0 else 0.0)
+    return np.concatenate([row, values])
 
 
 def pitch_flap_function(w1_root, n_nodes: int, restraint: RootRestraint):
