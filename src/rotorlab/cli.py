@@ -274,11 +274,14 @@ def _build_parser() -> argparse.ArgumentParser:
         "sweep",
         help="design sweep on Dask: feasibility maps of damping, morphing and 4/rev loads",
         description="Run a sweep file (or bundled sweep: smart-tip-mass, "
-        "smart-inboard-masses): every case (grid or Latin hypercube of rotor-file fields "
+        "smart-inboard-masses, smart-tip-mass-optimize, seed-section2-gaps, "
+        "seed-claims-search): every case (grid or Latin hypercube of rotor-file fields "
         "and flight fields) on a Dask cluster, each finished case written at once to an "
         "SQLite store. Re-running the same command computes only the missing cases; a "
         "failed case is stored with its error. Without --scheduler a local cluster of one "
-        "worker process per core is started; with it, your cluster is used as it is.",
+        "worker process per core is started; with it, your cluster is used as it is. A "
+        "sweep with the seed_claims analysis ranks its cases by how many of the seed's "
+        "forward-flight claims they reproduce (docs/study.md).",
     )
     p.add_argument("sweep", help="sweep file or bundled sweep name")
     p.add_argument("-o", "--store", metavar="FILE", help="SQLite store (default NAME.sqlite)")
@@ -347,6 +350,11 @@ def _cmd_sweep(args) -> int:
               f"{summary['wall_time_s']:.1f} s")  # fmt: skip
         for i, r in enumerate(best, 1):
             m = r["metrics"]
+            if "claims_misfit" in m:
+                print(f"  best {i}: {r['params']}  {m['claims_agreeing']} of "
+                      f"{m['claims_measured']} seed claims agree, joint misfit "
+                      f"{m['claims_misfit']:.2f}")  # fmt: skip
+                continue
             print(f"  best {i}: {r['params']}  Delta theta {m.get('delta_theta_deg', float('nan')):.3f}"
                   f" deg, least damping {m.get('least_damping_per_s', float('nan')):.3f} 1/s, "
                   f"4/rev vertical {m.get('vertical_4rev_N', float('nan')):.1f} N")  # fmt: skip

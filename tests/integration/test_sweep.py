@@ -10,6 +10,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from rotorlab.analyses.sweep import (
@@ -289,3 +290,81 @@ def test_tied_needs_values_not_a_range(tmp_path):
     path.write_text(TIED.replace("values = [0.15, 0.25]", "range = [0.15, 0.25]"))
     with pytest.raises(DefinitionError, match="tied needs values"):
         load_sweep(path)
+
+
+def test_claims_case_reproduces_the_studys_claims(smoke_study):
+    """A ``seed_claims`` case at the bundled inputs judges what the study judges.
+
+    Two paths to the same numbers: the sweep's case (its own trims, in this process) and
+    the smoke study's ``results.json`` (worker processes, the study's records); every
+    claim the study's linear-inflow cases measure must agree to round-off.  A blade factor
+    of exactly 1 on both rotors exercises the shared-parameter path without changing them.
+    """
+    import json
+
+    from rotorlab.analyses.sweep import evaluate_case
+    from rotorlab.definition.sweep import SweepDefinition
+
+    sweep = SweepDefinition(
+        name="claims-check", rotor="bo105-smart", reference_rotor="bo105-baseline",
+        analyses=["seed_claims"], harmonics=4,
+        parameters=[{"path": "blade.mass_per_length", "values": [1.0], "scale": True,
+                     "applies_to": "both"}],
+    )  # fmt: skip
+    m = evaluate_case(sweep.model_dump_json(), str(DATA), {"blade.mass_per_length": 1.0})
+    ours = {c["key"]: c for c in m["claims"]}
+    study = {
+        c["key"]: c for c in json.loads((smoke_study / "results.json").read_text())["seed_claims"]
+    }
+    compared = 0
+    for key, c in study.items():
+        lin = {k: v for k, v in c["values"].items() if k.endswith("linear")}
+        if not lin:
+            continue  # linear against free wake: the sweep runs linear inflow only
+        np.testing.assert_allclose(np.ravel(list(ours[key]["values"].values())),
+                                   np.ravel(list(lin.values())), rtol=1e-7, atol=1e-9)  # fmt: skip
+        compared += 1
+    assert compared == 9
+    assert m["claims_measured"] == 9  # the free-wake claim needs free-wake cases
+    assert m["claims_misfit"] == pytest.approx(
+        sum(c["distance"] for c in m["claims"] if c["distance"] is not None)
+    )
+
+
+def test_bundled_sweeps_load_and_expand():
+    """Every bundled sweep is valid; the claims search is the stated hypercube."""
+    from importlib import resources
+
+    names = sorted(f.name[:-5] for f in (resources.files("rotorlab.data") / "sweeps").iterdir()
+                   if f.name.endswith(".toml"))  # fmt: skip
+    assert {"seed-claims-search", "seed-section2-gaps"} <= set(names)
+    for name in names:
+        sweep, _ = load_sweep(name)
+        assert expand_cases(sweep)
+    sweep, _ = load_sweep("seed-claims-search")
+    cases = expand_cases(sweep)
+    assert len(cases) == 400 and sweep.reference_rotor == "bo105-baseline"
+    for p in sweep.parameters:  # a hypercube fills each range, within it
+        v = [c[p.path] for c in cases]
+        assert p.range[0] <= min(v) < p.range[0] + 0.01 * (p.range[1] - p.range[0])
+        assert p.range[1] - 0.01 * (p.range[1] - p.range[0]) < max(v) <= p.range[1]
+    assert len(expand_cases(load_sweep("seed-section2-gaps")[0])) == 60
+
+
+def test_claims_maps_draw_the_search(tmp_path):
+    """The claims search's figures: misfit against each parameter and the two-parameter map."""
+    from rotorlab.analyses.sweep import best_designs
+    from rotorlab.results.sweep_plots import feasibility_maps
+
+    sweep, _ = load_sweep("seed-claims-search")
+    cases = expand_cases(sweep)[:30]
+    recs = [{"case_id": case_id(c), "params": c, "status": "ok", "error": None,
+             "metrics": {"claims_agreeing": i % 7, "claims_measured": 9,
+                         "claims_misfit": 10.0 - i % 7 + 0.01 * i}}
+            for i, c in enumerate(cases)]  # fmt: skip
+    best = best_designs(sweep, recs, 2)
+    assert [r["metrics"]["claims_agreeing"] for r in best] == [6, 6]
+    assert best[0]["metrics"]["claims_misfit"] < best[1]["metrics"]["claims_misfit"]
+    paths = feasibility_maps(sweep, recs, tmp_path)
+    assert [p.name for p in paths] == ["claims_search.png", "claims_map.png"]
+    assert all(p.stat().st_size > 10_000 for p in paths)

@@ -72,3 +72,31 @@ def test_claim_links_name_sections_of_the_study_docs():
     claims = seed_claims({"cases": [_case("b", -0.02, 0.04, 10.0), _case("s", -0.02, 0.04, 10.0)]})
     for c in claims:
         assert c["link"].split("#", 1)[1] in slugs, c["link"]
+
+
+def test_distance_is_zero_exactly_where_a_claim_agrees():
+    """The joint misfit's terms vanish on agreement and grow outside the band.
+
+    The seed's pattern (every claim agrees) has misfit 0; a run whose only change is an
+    out-of-plane ratio of 1 instead of 4 has that one claim disagree, at the distance the
+    log-scale band gives in closed form, ``ln(3 / 1) / ln(5 / 3)`` = 2.15 band widths.
+    """
+    import math
+
+    from rotorlab.results.claims import claims_misfit
+
+    seed_like = [_case("b", -0.020, 0.040, 10.0, damping=-0.30),
+                 _case("s", -0.026, 0.052, 40.0, fip=90.0, mip=105.0, damping=-0.25)]  # fmt: skip
+    claims = seed_claims({"cases": seed_like})
+    assert claims_misfit(claims) == 0.0
+    assert all(c["distance"] == 0.0 for c in claims if c["agrees"])
+    flat = [seed_like[0], _case("s", -0.026, 0.052, 10.0, fip=90.0, mip=105.0, damping=-0.25)]
+    claims = {c["key"]: c for c in seed_claims({"cases": flat})}
+    oop = claims["out_of_plane_4rev"]
+    assert oop["agrees"] is False
+    assert math.isclose(oop["distance"], math.log(3.0) / math.log(5.0 / 3.0), rel_tol=1e-12)
+    assert claims_misfit(list(claims.values())) == oop["distance"]
+    # A damping order reversed (the masses add damping) is a positive distance.
+    rev = [seed_like[0], _case("s", -0.026, 0.052, 40.0, fip=90.0, mip=105.0, damping=-0.45)]
+    dm = {c["key"]: c for c in seed_claims({"cases": rev})}["damping_masses"]
+    assert dm["agrees"] is False and math.isclose(dm["distance"], 0.15 / 0.30)

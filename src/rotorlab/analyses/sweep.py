@@ -78,20 +78,90 @@ def expand_tied(sweep: SweepDefinition, params: dict) -> dict:
     return out
 
 
-def apply_parameters(rotor_dict: dict, flight_dict: dict, params: dict) -> tuple[dict, dict]:
-    """Set each ``path`` in copies of the rotor and flight dicts (module docstring)."""
+def _blade_lists(blade: dict) -> list[str]:
+    return [k for k, v in blade.items() if isinstance(v, list) and k != "stations"]
+
+
+def _step_at(blade: dict, x: float) -> None:
+    """Give the (linear) blade table a step station at ``x``: two equal rows to split."""
+    st = blade["stations"]
+    if x <= st[0] or x >= st[-1] or st.count(x) >= 2:
+        return
+    keys = _blade_lists(blade)
+    if x in st:
+        i = st.index(x)
+        st.insert(i, x)
+        for k in keys:
+            blade[k].insert(i, blade[k][i])
+        return
+    i = next(j for j, s in enumerate(st) if s > x)
+    w = (x - st[i - 1]) / (st[i] - st[i - 1])
+    st[i:i] = [x, x]
+    for k in keys:
+        v = blade[k][i - 1] + w * (blade[k][i] - blade[k][i - 1])
+        blade[k][i:i] = [v, v]
+
+
+def _in_region(blade: dict, region) -> list[int]:
+    """Return the table rows inside ``a < r <= b``.
+
+    At a step (two rows at one station) ``a`` keeps its outboard row, ``b`` its inboard
+    one; a region reaching past an end of the table includes the end row.
+    """
+    a, b = region
+    st = blade["stations"]
+    n = len(st)
+    rows = []
+    for i, x in enumerate(st):
+        if x == a:
+            inside = a <= st[0] or (i > 0 and st[i - 1] == a)
+        elif x == b:
+            inside = b >= st[-1] or (i + 1 < n and st[i + 1] == b)
+        else:
+            inside = a < x < b
+        if inside:
+            rows.append(i)
+    return rows
+
+
+def apply_parameters(
+    rotor_dict: dict, flight_dict: dict, params: dict, specs: dict | None = None
+) -> tuple[dict, dict]:
+    """Set (or scale) each ``path`` in copies of the rotor and flight dicts.
+
+    ``specs`` maps a path to its ``Parameter`` (``scale``, ``region``); a path without a
+    spec is set (module docstring of ``rotorlab.definition.sweep``).
+    """
     rotor = json.loads(json.dumps(rotor_dict))
     flight = dict(flight_dict)
+    specs = specs or {}
     # Removals (a zero point mass) last, so other fields of that mass can still be set.
-    removal = [k for k, v in params.items() if k.endswith(".mass") and v == 0]
+    removal = [k for k, v in params.items() if k.endswith(".mass") and v == 0
+               and not getattr(specs.get(k), "scale", False)]  # fmt: skip
     ordered = [(k, v) for k, v in params.items() if k not in removal]
     ordered += [(k, params[k]) for k in removal]
     for path, value in ordered:
-        keys = path.split(".")
+        spec = specs.get(path)
+        scale = bool(spec is not None and spec.scale)
+        region = spec.region if spec is not None else None
+        keys = path.split("@", 1)[0].split(".")  # "@label": a second parameter on one field
         if keys[0] == "flight":
             if len(keys) != 2:
                 raise ValueError(f"parameter {path}: flight paths are flight.<field>")
-            flight[keys[1]] = value
+            flight[keys[1]] = flight[keys[1]] * value if scale else value
+            continue
+        if region is not None:
+            blade = rotor.get("blade", {})
+            if len(keys) != 2 or keys[1] not in _blade_lists(blade):
+                raise ValueError(f"parameter {path}: a region needs a blade distribution "
+                                 f"(have {_blade_lists(blade)})")  # fmt: skip
+            if blade.get("interpolation", "linear") != "linear":
+                raise ValueError(f"parameter {path}: a region needs interpolation = 'linear'")
+            for x in region:
+                _step_at(blade, x)
+            field = blade[keys[1]]
+            for i in _in_region(blade, region):
+                field[i] = field[i] * value if scale else value
             continue
         node = rotor
         for i, key in enumerate(keys[:-1]):
@@ -100,7 +170,7 @@ def apply_parameters(rotor_dict: dict, flight_dict: dict, params: dict) -> tuple
                 if not match:
                     names = [item.get("name") for item in node]
                     raise ValueError(f"parameter {path}: no item named {key!r} (have {names})")
-                if keys[i + 1 :] == ["mass"] and value == 0:
+                if keys[i + 1 :] == ["mass"] and value == 0 and not scale:
                     node.remove(match[0])  # a point mass of zero mass: no point mass
                     node = None
                     break
@@ -115,17 +185,51 @@ def apply_parameters(rotor_dict: dict, flight_dict: dict, params: dict) -> tuple
         if not isinstance(node, dict) or last not in node:
             raise ValueError(f"parameter {path}: no field {last!r}")
         old = node[last]
-        node[last] = [value] * len(old) if isinstance(old, list) else value
+        if scale:
+            node[last] = [x * value for x in old] if isinstance(old, list) else old * value
+        else:
+            node[last] = [value] * len(old) if isinstance(old, list) else value
     return rotor, flight
+
+
+def parameter_specs(sweep: SweepDefinition) -> dict:
+    """Map every swept path (``also`` ones included) to its parameter."""
+    out = {}
+    for p in sweep.parameters:
+        out.update({q: p for q in [p.path, *p.also]})
+    return out
+
+
+def _claims_cases(rotor, flights, target, harmonics, max_freq) -> list[dict]:
+    """Trim ``rotor`` at each flight (linear inflow), with Floquet; the study's records."""
+    from .stability import stability
+    from .study import _case_record
+    from .trim import TrimSettings, trim
+
+    out = []
+    for flight in flights:
+        tr = trim(rotor, flight, target, settings=TrimSettings(harmonics=harmonics))
+        st = {"result": stability(tr, "floquet"), "n": 3, "max_freq": max_freq}
+        rec = _case_record(tr, "linear", st, {})
+        rec.pop("tip_deflection")  # the summary is kept; the curves are not needed
+        out.append(rec)
+    return out
+
+
+_REFERENCE_CACHE: dict = {}
 
 
 def evaluate_case(sweep_json: str, base_dir: str, params: dict) -> dict:
     """Run one case's analyses; returns its metrics (raises on failure).
 
-    Metrics: ``delta_theta_deg`` (morph, hover at ``hover_thrust``), the trim controls
-    (deg), ``vertical_4rev_N`` / ``in_plane_4rev_N`` (4/rev hub forces) and
-    ``least_damping_per_s`` / ``least_damped_mode`` (Floquet, modes below
-    ``max_frequency_per_rev``).
+    Metrics: ``delta_theta_deg`` (morph, hover at ``hover_thrust``),
+    ``hover_least_damping_per_s`` / ``hover_least_damped_mode`` (the actuated blade
+    trimmed in hover, Floquet), the trim controls (deg), ``vertical_4rev_N`` /
+    ``in_plane_4rev_N`` (4/rev hub forces), ``least_damping_per_s`` /
+    ``least_damped_mode`` (Floquet, modes below ``max_frequency_per_rev``), and for
+    ``seed_claims`` ``claims_agreeing``, ``claims_measured``, ``claims_misfit``
+    (``rotorlab.results.claims.claims_misfit``) and ``claims`` (each claim's verdict,
+    distance and values).
     """
     from ..definition import load_rotor, rotor_from_dict
     from ..definition.flight import FlightCondition
@@ -138,15 +242,28 @@ def evaluate_case(sweep_json: str, base_dir: str, params: dict) -> dict:
     sweep = SweepDefinition.model_validate_json(sweep_json)
     base = load_rotor(sweep.rotor, relative_to=Path(base_dir))
     expanded = expand_tied(sweep, params)
+    specs = parameter_specs(sweep)
     rotor_d, flight_d = apply_parameters(
-        base.model_dump(mode="python", exclude_none=True), sweep.flight.model_dump(), expanded
+        base.model_dump(mode="python", exclude_none=True),
+        sweep.flight.model_dump(),
+        expanded,
+        specs,
     )
     rotor = rotor_from_dict(rotor_d, source=f"sweep case {params}")
     flight = FlightCondition(**flight_d)
     t0 = time.perf_counter()
     out: dict = {}
-    if "morph" in sweep.analyses:
-        out["delta_theta_deg"] = morph(rotor, thrust=sweep.hover_thrust).delta_theta_deg
+    if "morph" in sweep.analyses or "hover_stability" in sweep.analyses:
+        res = morph(rotor, thrust=sweep.hover_thrust,
+                    with_stability="hover_stability" in sweep.analyses)  # fmt: skip
+        out["delta_theta_deg"] = res.delta_theta_deg
+        if res.stability is not None:
+            modes = [m for m in res.stability.modes
+                     if m.frequency_per_rev < sweep.max_frequency_per_rev]  # fmt: skip
+            out["hover_least_damping_per_s"] = modes[0].real_part_per_s
+            out["hover_least_damped_mode"] = (
+                f"{modes[0].label} {modes[0].frequency_per_rev:.2f}/rev"
+            )
     if "trim" in sweep.analyses:
         tr = trim(rotor, flight, sweep.target, settings=TrimSettings(harmonics=sweep.harmonics))
         nb = tr.hub.nbrev()
@@ -158,9 +275,43 @@ def evaluate_case(sweep_json: str, base_dir: str, params: dict) -> dict:
                      if m.frequency_per_rev < sweep.max_frequency_per_rev]  # fmt: skip
             out["least_damping_per_s"] = modes[0].real_part_per_s
             out["least_damped_mode"] = f"{modes[0].label} {modes[0].frequency_per_rev:.2f}/rev"
+    if "seed_claims" in sweep.analyses:
+        out.update(_claims_metrics(sweep, base_dir, expanded, specs, rotor))
     if sweep.metrics is not None:
         out = {k: v for k, v in out.items() if k in sweep.metrics}
     out["wall_time_s"] = time.perf_counter() - t0
+    return out
+
+
+def _claims_metrics(sweep, base_dir, expanded, specs, rotor) -> dict:
+    """Judge the seed's claims: ``rotor`` against the (possibly changed) reference rotor."""
+    from ..definition import load_rotor, rotor_from_dict
+    from ..results.claims import claims_misfit, seed_claims
+
+    ref = load_rotor(sweep.reference_rotor, relative_to=Path(base_dir))
+    shared = {k: v for k, v in expanded.items()
+              if getattr(specs.get(k), "applies_to", "rotor") == "both"}  # fmt: skip
+    ref_d, _ = apply_parameters(ref.model_dump(mode="python", exclude_none=True), {}, shared,
+                                specs)  # fmt: skip
+    args = (sweep.flights, sweep.target, sweep.harmonics, sweep.max_frequency_per_rev)
+    key = json.dumps([ref_d, [f.model_dump() for f in args[0]], args[1].model_dump(), *args[2:]],
+                     sort_keys=True)  # fmt: skip
+    if key not in _REFERENCE_CACHE:  # the same reference in every case without shared params
+        _REFERENCE_CACHE.clear()
+        _REFERENCE_CACHE[key] = _claims_cases(
+            rotor_from_dict(ref_d, source=f"sweep reference {shared}"), *args
+        )
+    cases = [*_REFERENCE_CACHE[key], *_claims_cases(rotor, *args)]
+    claims = seed_claims({"cases": cases})
+    measured = [c for c in claims if c["agrees"] is not None]
+    out = {
+        "claims_agreeing": sum(bool(c["agrees"]) for c in measured),
+        "claims_measured": len(measured),
+        "claims_misfit": claims_misfit(claims),
+        "claims": [{"key": c["key"], "claim": c["claim"], "agrees": c["agrees"],
+                    "distance": c["distance"], "values": c["values"]} for c in claims],
+    }  # fmt: skip
+    out.update({f"distance_{c['key']}": c["distance"] for c in measured})
     return out
 
 
@@ -317,6 +468,7 @@ def feasible(sweep: SweepDefinition, metrics: dict, tol: float = 0.0) -> bool:
     """
     lim = sweep.limits
     pairs = [("least_damping_per_s", lim.max_least_damping_per_s),
+             ("hover_least_damping_per_s", lim.max_least_damping_per_s),
              ("delta_theta_deg", lim.max_delta_theta_deg),
              ("vertical_4rev_N", lim.max_vertical_4rev_N)]  # fmt: skip
     checks = [metrics[k] <= v + tol * max(1.0, abs(v)) for k, v in pairs if k in metrics]
@@ -324,7 +476,15 @@ def feasible(sweep: SweepDefinition, metrics: dict, tol: float = 0.0) -> bool:
 
 
 def best_designs(sweep: SweepDefinition, records: list[dict], n: int = 5) -> list[dict]:
-    """Return the feasible cases with the most morphing (most negative ``Delta theta``)."""
+    """Return the feasible cases with the most morphing (most negative ``Delta theta``).
+
+    A ``seed_claims`` sweep ranks every case instead by the claims it reproduces (most
+    agreeing first), then by ``claims_misfit`` (smallest first).
+    """
+    if "seed_claims" in sweep.analyses:
+        ok = [r for r in records if r["status"] == "ok" and "claims_misfit" in r["metrics"]]
+        ok.sort(key=lambda r: (-r["metrics"]["claims_agreeing"], r["metrics"]["claims_misfit"]))
+        return ok[:n]
     ok = [r for r in records if r["status"] == "ok" and feasible(sweep, r["metrics"])]
     key = "delta_theta_deg"
     ok.sort(key=lambda r: r["metrics"].get(key, 0.0))

@@ -1,7 +1,10 @@
 """Sweep definitions: design parameters, their ranges, the analyses and the limits (TOML).
 
-Analyses: ``morph`` (hover Delta theta), ``trim`` (controls; ``hub_loads``, the 4/rev hub
-forces, come with it) and ``stability`` (the least-damped mode); ``metrics`` keeps a
+Analyses: ``morph`` (hover Delta theta), ``hover_stability`` (the least-damped mode of the
+actuated blade trimmed in hover), ``trim`` (controls; ``hub_loads``, the 4/rev hub
+forces, come with it), ``stability`` (the least-damped mode) and ``seed_claims`` (the
+seed's forward-flight claims, ``rotorlab.results.claims``: ``rotor`` against
+``reference_rotor`` at each of ``flights``, linear inflow, Floquet); ``metrics`` keeps a
 subset of what they give (default: everything).
 
 A parameter is any rotor-file field by its path (``point_masses.M.mass``: named lists
@@ -11,6 +14,14 @@ flight field (``flight.advance_ratio``, ``flight.shaft_tilt_deg``).  A point mas
 ``range = [low, high]`` sampled with ``levels`` points (grid) or by the Latin hypercube.
 ``also`` sets further paths to the same value; ``tied`` gives each further path its own
 value at the same position of ``values`` (an advance ratio with its shaft tilt).
+
+``scale = true`` multiplies the field by the value instead of setting it (a blade property
+distribution times a factor); ``region = [a, b]`` (the rotor file's radial basis) limits
+a ``blade.*`` distribution change to ``a < r <= b``, with steps at ``a`` and ``b`` (the
+tip region's flap stiffness).  ``applies_to = "both"`` changes ``reference_rotor`` too
+(a blade property that both rotors of a ``seed_claims`` comparison share).  Two
+parameters on one field take a ``@label`` suffix on one path (``blade.flap_stiffness@tip``:
+the tip region's factor on top of the whole blade's).
 """
 
 from __future__ import annotations
@@ -29,7 +40,11 @@ from .flight import FlightCondition, WindTunnelTrim
 METRIC = Literal[
     "delta_theta_deg", "theta0_deg", "theta1c_deg", "theta1s_deg", "vertical_4rev_N",
     "in_plane_4rev_N", "least_damping_per_s", "least_damped_mode",
+    "hover_least_damping_per_s", "hover_least_damped_mode", "claims_agreeing",
+    "claims_measured", "claims_misfit", "claims",
 ]  # fmt: skip
+
+Path_ = Annotated[str, Field(min_length=3, pattern=r"^[A-Za-z0-9_.+-]+(@[A-Za-z0-9_-]+)?$")]
 
 
 class Parameter(DefinitionModel):
@@ -51,18 +66,24 @@ class Parameter(DefinitionModel):
         Further paths set to their own value at the same position of ``values`` (each
         list as long as ``values``): the shaft tilt that goes with each advance ratio,
         ``tied = {"flight.shaft_tilt_deg" = [2.0, 4.0]}``.
+    scale : bool
+        Multiply the field (and the ``also`` fields) by the value instead of setting it.
+    region : [a, b], optional
+        Only for ``blade.<distribution>``: change it for ``a < r <= b`` only (radial
+        basis of the rotor file), the table given steps at ``a`` and ``b``.
+    applies_to : {"rotor", "both"}
+        ``"both"``: the ``reference_rotor`` gets the change too.
     """
 
-    path: Annotated[str, Field(min_length=3, pattern=r"^[A-Za-z0-9_.+-]+$")]
-    also: list[Annotated[str, Field(min_length=3, pattern=r"^[A-Za-z0-9_.+-]+$")]] = Field(
-        default_factory=list
-    )
+    path: Path_
+    also: list[Path_] = Field(default_factory=list)
     values: Annotated[list[Finite], Field(min_length=1)] | None = None
     range: Annotated[list[Finite], Field(min_length=2, max_length=2)] | None = None
     levels: Annotated[int, Field(ge=2, le=100)] = 3
-    tied: dict[Annotated[str, Field(min_length=3, pattern=r"^[A-Za-z0-9_.+-]+$")], list[Finite]] = (
-        Field(default_factory=dict)
-    )
+    tied: dict[Path_, list[Finite]] = Field(default_factory=dict)
+    scale: bool = False
+    region: Annotated[list[Finite], Field(min_length=2, max_length=2)] | None = None
+    applies_to: Literal["rotor", "both"] = "rotor"
 
     @model_validator(mode="after")
     def _one_source(self):
@@ -80,6 +101,16 @@ class Parameter(DefinitionModel):
             raise ValueError(f"parameter {self.path}: values must be distinct")
         if self.range is not None and not self.range[0] < self.range[1]:
             raise ValueError(f"parameter {self.path}: range must be [low, high] with low < high")
+        if self.region is not None:
+            if not self.region[0] < self.region[1]:
+                raise ValueError(f"parameter {self.path}: region must be [a, b] with a < b")
+            bad = [q for q in [self.path, *self.also] if not q.startswith("blade.")]
+            if bad:
+                raise ValueError(f"parameter {self.path}: region applies to blade.<distribution> "
+                                 f"paths only, not {bad}")  # fmt: skip
+        if self.applies_to == "both" and self.path.startswith("flight."):
+            raise ValueError(f"parameter {self.path}: applies_to = 'both' is for rotor fields "
+                             "(a flight is common to both rotors anyway)")  # fmt: skip
         return self
 
 
@@ -114,10 +145,17 @@ class SweepDefinition(DefinitionModel):
     seed: int = 0
     parameters: Annotated[list[Parameter], Field(min_length=1)]
     analyses: Annotated[
-        list[Literal["morph", "trim", "hub_loads", "stability"]], Field(min_length=1)
-    ] = Field(default_factory=lambda: ["morph", "trim", "stability"])
+        list[Literal["morph", "hover_stability", "trim", "hub_loads", "stability",
+                     "seed_claims"]],
+        Field(min_length=1),
+    ] = Field(default_factory=lambda: ["morph", "trim", "stability"])  # fmt: skip
     metrics: list[METRIC] | None = None
+    reference_rotor: str | None = None
     flight: FlightCondition = FlightCondition(advance_ratio=0.15, shaft_tilt_deg=2.0)
+    flights: list[FlightCondition] = Field(
+        default_factory=lambda: [FlightCondition(advance_ratio=0.15, shaft_tilt_deg=2.0),
+                                 FlightCondition(advance_ratio=0.25, shaft_tilt_deg=4.0)]
+    )  # fmt: skip
     target: WindTunnelTrim = WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0)
     hover_thrust: Positive = 25000.0
     harmonics: Annotated[int, Field(ge=1, le=24)] = 8
@@ -132,6 +170,12 @@ class SweepDefinition(DefinitionModel):
         if {"stability", "hub_loads"} & set(self.analyses) and "trim" not in self.analyses:
             raise ValueError("analyses: stability and hub_loads need trim (both use the "
                              "trimmed state)")  # fmt: skip
+        if "seed_claims" in self.analyses and self.reference_rotor is None:
+            raise ValueError("analyses: seed_claims needs reference_rotor (the rotor without "
+                             "the device, the seed's 'without masses')")  # fmt: skip
+        if any(p.applies_to == "both" for p in self.parameters) and self.reference_rotor is None:
+            raise ValueError("a parameter has applies_to = 'both' but there is no "
+                             "reference_rotor")  # fmt: skip
         if self.design == "grid" and any(
             p.values is None and p.levels < 2 for p in self.parameters
         ):

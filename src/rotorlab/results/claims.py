@@ -5,15 +5,21 @@ second rotor) against the baseline (its first), for every inflow the study ran. 
 claim is qualitative ("slightly", "almost unchanged") the band it is judged by is stated
 with it.  A claim the study has no cases for is reported as not measured.
 
-Each claim carries the seed's statement (``claim``, ``seed``: its words and figures), the
+Each claim carries a short ``key`` (``out_of_plane_4rev``), the seed's statement (``claim``, ``seed``: its words and figures), the
 seed's value (``seed_value``), ours (``measured``, ``values``), the ``unit`` and what the
 number is (``meaning``: "smart / baseline", "smart minus baseline, deg"), the verdict
 (``agrees``, judged by ``band``) and ``link``: where the explanation is, a path in the
 project's documentation with its section anchor (the report lives in an output folder,
 so it shows the reference as text).
+
+``distance`` says how far a claim is from its band, in units of the band (0 inside; ratios
+on a log scale), the largest over the flights and inflows: summed over the claims it is
+the joint misfit a design search ranks by (``claims_misfit``).
 """
 
 from __future__ import annotations
+
+import math
 
 
 def _index(results: dict) -> tuple[list, dict]:
@@ -47,11 +53,14 @@ LOADS_DOC = "docs/study.md#why-the-vibratory-load-claims-disagree"
 DAMPING_DOC = "docs/study.md#damping-units"
 
 
-def _claim(claim, seed, pairs, measure, judge, band, *, seed_value, unit, meaning, link):
-    about = {"seed_value": seed_value, "unit": unit, "meaning": meaning, "link": link}
+def _claim(key, claim, seed, pairs, measure, judge, band, *, seed_value, unit, meaning, link,
+           distance):  # fmt: skip
+    about = {"key": key, "seed_value": seed_value, "unit": unit, "meaning": meaning,
+             "link": link}  # fmt: skip
     if not pairs:
         return {"claim": claim, "seed": seed, "measured": "not measured (no cases)",
-                "values": {}, "agrees": None, "band": band, **about}  # fmt: skip
+                "values": {}, "agrees": None, "band": band, "distance": None,
+                **about}  # fmt: skip
     values = [(label, measure(b, s)) for label, b, s in pairs]
     agrees = all(judge(v) for _, v in values)
     return {
@@ -61,8 +70,33 @@ def _claim(claim, seed, pairs, measure, judge, band, *, seed_value, unit, meanin
         "values": {label: v for label, v in values},
         "agrees": bool(agrees),
         "band": band,
+        "distance": float(max(distance(v) for _, v in values)),
         **about,
     }
+
+
+def _outside(v, lo, hi):
+    """Distance of ``v`` from ``[lo, hi]`` in band widths (0 inside)."""
+    return max(0.0, lo - v, v - hi) / (hi - lo)
+
+
+def _outside_ratio(v, lo, hi):
+    """Distance of the ratio ``v`` from ``[lo, hi]`` on a log scale, in band widths."""
+    if not v > 0:
+        return float("inf")
+    return _outside(math.log(v), math.log(lo), math.log(hi))
+
+
+def _damping_order(v):
+    """Distance from ``first < second < 0``, relative to ``|first|``."""
+    second, first = v
+    ref = abs(first) or 1.0
+    return (max(0.0, first - second) + max(0.0, second)) / ref
+
+
+def claims_misfit(claims: list[dict]) -> float:
+    """Return the joint misfit: the sum of the measured claims' ``distance``."""
+    return float(sum(c["distance"] for c in claims if c["distance"] is not None))
 
 
 def _fmt(v):
@@ -91,6 +125,7 @@ def seed_claims(results: dict) -> list[dict]:
     with_damping = [p for p in every if p[1].get("dampings") and p[2].get("dampings")]
     out = [
         _claim(
+            "trim",
             "Trim settings almost unchanged by the smart system",
             "trim settings almost unchanged (figs 5-6)",
             every,
@@ -103,8 +138,10 @@ def seed_claims(results: dict) -> list[dict]:
             unit="deg",
             meaning="largest |smart - baseline| of the three controls, deg",
             link=CLAIMS_DOC,
+            distance=lambda v: _outside(v, 0.0, 0.5),
         ),
         _claim(
+            "lag_mean",
             "Mean tip lag deflection up about 30 % at mu = 0.25",
             "lag mean about +30 % (fig 8)",
             high,
@@ -117,8 +154,10 @@ def seed_claims(results: dict) -> list[dict]:
             unit="%",
             meaning="|smart| / |baseline| - 1 of the mean tip lag, %",
             link=LOADS_DOC,
+            distance=lambda v: _outside(v, 15.0, 45.0),
         ),
         _claim(
+            "flap_amplitude",
             "Tip flap amplitude up about 30 % at mu = 0.25",
             "flap amplitude about +30 % (fig 8)",
             high,
@@ -131,8 +170,10 @@ def seed_claims(results: dict) -> list[dict]:
             unit="%",
             meaning="smart / baseline - 1 of the tip flap amplitude, %",
             link=LOADS_DOC,
+            distance=lambda v: _outside(v, 15.0, 45.0),
         ),
         _claim(
+            "torsion",
             "Torsion unchanged",
             "torsion response unchanged (figs 7-8)",
             every,
@@ -149,8 +190,10 @@ def seed_claims(results: dict) -> list[dict]:
             unit="deg, %",
             meaning="tip twist mean: smart - baseline, deg; amplitude: smart / baseline - 1, %",
             link=LOADS_DOC,
+            distance=lambda v: _outside(v[0], -0.1, 0.1) + _outside(v[1], -10.0, 10.0),
         ),
         _claim(
+            "flap_phase",
             "No phase shift of the flap response",
             "no phase shift (figs 7-8)",
             every,
@@ -163,8 +206,10 @@ def seed_claims(results: dict) -> list[dict]:
             unit="deg",
             meaning="smart - baseline 1/rev tip flap phase, deg",
             link=CLAIMS_DOC,
+            distance=lambda v: _outside(v, -10.0, 10.0),
         ),
         _claim(
+            "in_plane_4rev",
             "In-plane 4/rev hub forces slightly reduced",
             "some reduction of the vibratory in-plane forces (figs 9-10)",
             every,
@@ -177,8 +222,10 @@ def seed_claims(results: dict) -> list[dict]:
             unit="ratio",
             meaning="smart / baseline 4/rev in-plane hub force",
             link=LOADS_DOC,
+            distance=lambda v: _outside_ratio(v, 0.8, 1.0),
         ),
         _claim(
+            "out_of_plane_4rev",
             "Out-of-plane 4/rev hub force about 4 times the baseline",
             "out-of-plane vibratory force four times the baseline (figs 9-10)",
             every,
@@ -192,8 +239,10 @@ def seed_claims(results: dict) -> list[dict]:
             unit="ratio",
             meaning="smart / baseline 4/rev out-of-plane hub force",
             link=LOADS_DOC,
+            distance=lambda v: _outside_ratio(v, 3.0, 5.0),
         ),
         _claim(
+            "moments_4rev",
             "4/rev hub moments only slightly changed",
             "vibratory hub moments only slightly influenced (figs 9-10)",
             every,
@@ -206,8 +255,10 @@ def seed_claims(results: dict) -> list[dict]:
             unit="ratio",
             meaning="smart / baseline 4/rev in-plane hub moment",
             link=LOADS_DOC,
+            distance=lambda v: _outside_ratio(v, 0.8, 1.25),
         ),
         _claim(
+            "damping_masses",
             "Masses slightly lower the lowest damping; everything stays stable",
             "slight decrease of the critical damping, far from the boundary (tables 1-2)",
             with_damping,
@@ -218,6 +269,7 @@ def seed_claims(results: dict) -> list[dict]:
             unit="1/s",
             meaning="least-damped real part: smart, baseline",
             link=DAMPING_DOC,
+            distance=_damping_order,
         ),
     ]
     rotors, cases = _index(results)
@@ -229,6 +281,7 @@ def seed_claims(results: dict) -> list[dict]:
                 lin_fw.append((f"{rotor} mu {m:.2f}", c, f))
     out.append(
         _claim(
+            "damping_inflow",
             "Linear inflow predicts lower dampings than the free wake",
             "linear inflow predicting lower values of damping (tables 1-2)",
             lin_fw,
@@ -239,6 +292,7 @@ def seed_claims(results: dict) -> list[dict]:
             unit="1/s",
             meaning="least-damped real part: linear, free wake",
             link=DAMPING_DOC,
+            distance=_damping_order,
         )
     )
     return out

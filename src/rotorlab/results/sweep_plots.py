@@ -13,17 +13,21 @@ import numpy as np
 
 METRICS = [
     ("least_damping_per_s", "least-damped real part, 1/s"),
+    ("hover_least_damping_per_s", "hover least-damped real part, 1/s"),
     ("delta_theta_deg", r"hover $\Delta\theta$, deg"),
     ("vertical_4rev_N", "4/rev vertical hub force, N"),
 ]
 
 
 def feasibility_maps(sweep, records: list[dict], folder: str | Path) -> list[Path]:
-    """Draw the maps: one figure per value of the third parameter (if any).
+    """Draw the maps: one figure per combination of the further parameters (a grid).
 
     A panel per metric over the first two parameters; feasible cases ringed, their region
-    hatched.
+    hatched.  A Latin hypercube gets one figure, every case in it.  A ``seed_claims``
+    sweep gets ``claims_maps`` instead.
     """
+    if "seed_claims" in sweep.analyses:
+        return claims_maps(sweep, records, folder)
     from ..analyses.sweep import feasible
 
     folder = Path(folder)
@@ -33,11 +37,15 @@ def feasibility_maps(sweep, records: list[dict], folder: str | Path) -> list[Pat
     paths_ = [p.path for p in sweep.parameters]
     px = paths_[0]
     py = paths_[1] if len(paths_) > 1 else None
-    pz = paths_[2] if len(paths_) > 2 else None
-    groups = sorted({r["params"][pz] for r in records}) if pz else [None]
+    rest = paths_[2:] if sweep.design == "grid" else []
+
+    def group_of(r):
+        return tuple(r["params"][q] for q in rest)
+
+    groups = sorted({group_of(r) for r in records}) if rest else [()]
     out = []
     for g in groups:
-        sel = [r for r in ok if pz is None or r["params"][pz] == g]
+        sel = [r for r in ok if group_of(r) == g]
         metrics = [(k, lab) for k, lab in METRICS if any(k in r["metrics"] for r in sel)]
         if not sel or not metrics:
             continue
@@ -63,9 +71,8 @@ def feasibility_maps(sweep, records: list[dict], folder: str | Path) -> list[Pat
             ax.scatter(x[feas], y[feas], s=90, facecolors="none", edgecolors="w", lw=1.5,
                        label="feasible")  # fmt: skip
             ax.scatter(x[~feas], y[~feas], s=12, c="k", marker="x", label="infeasible")
-            fx = [r["params"][px] for r in failed if pz is None or r["params"][pz] == g]
-            fy = [r["params"][py] if py else 0 for r in failed
-                  if pz is None or r["params"][pz] == g]  # fmt: skip
+            fx = [r["params"][px] for r in failed if group_of(r) == g]
+            fy = [r["params"][py] if py else 0 for r in failed if group_of(r) == g]
             if fx:
                 ax.scatter(fx, fy, s=40, c="r", marker="s", label="failed")
             ax.set_xlabel(px)
@@ -74,16 +81,87 @@ def feasibility_maps(sweep, records: list[dict], folder: str | Path) -> list[Pat
         axes[0][0].legend(fontsize=7, loc="best")
         lim = sweep.limits
         fig.suptitle(
-            f"{sweep.name}" + (f", {pz} = {g:g}" if pz else "") + "   feasible (hatched, "
+            f"{sweep.name}"
+            + "".join(f", {q} = {v:g}" for q, v in zip(rest, g, strict=True))
+            + "   feasible (hatched, "
             f"ringed): damping <= {lim.max_least_damping_per_s} 1/s, Delta theta <= "
             f"{lim.max_delta_theta_deg} deg, 4/rev vertical <= {lim.max_vertical_4rev_N} N",
             fontsize=8,
         )
-        name = f"map_{pz.split('.')[-1]}_{g:g}.png" if pz else "map.png"
+        name = ("map_" + "_".join(f"{q.split('.')[-2]}-{q.split('.')[-1]}_{v:g}"
+                                  for q, v in zip(rest, g, strict=True)) + ".png"
+                if rest else "map.png")  # fmt: skip
         out.append(folder / name)
         fig.savefig(out[-1], dpi=110)
         plt.close(fig)
     return out
+
+
+def claims_maps(sweep, records: list[dict], folder: str | Path) -> list[Path]:
+    """Draw a claims search: the joint misfit against each parameter, and over the first two.
+
+    ``claims_search.png``: one panel per parameter, every case's ``claims_misfit`` (the
+    summed distance of the seed's claims from their bands, 0 = all agree) against that
+    parameter's value, coloured by how many claims agree, the best case starred.
+    ``claims_map.png``: the cases over the first two parameters, coloured by the misfit.
+    """
+    from ..analyses.sweep import best_designs
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    ok = [r for r in records if r["status"] == "ok" and "claims_misfit" in r["metrics"]]
+    if not ok:
+        return []
+    best = best_designs(sweep, ok, 1)[0]
+    paths_ = [p.path for p in sweep.parameters]
+    mis = np.array([r["metrics"]["claims_misfit"] for r in ok])
+    agree = np.array([r["metrics"]["claims_agreeing"] for r in ok])
+    n_meas = max(r["metrics"]["claims_measured"] for r in ok)
+    ncol = min(4, len(paths_))
+    nrow = -(-len(paths_) // ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.0 * nrow), squeeze=False,
+                             constrained_layout=True, sharey=True)  # fmt: skip
+    for ax, q in zip(axes.flat, paths_, strict=False):
+        x = np.array([r["params"][q] for r in ok])
+        sc = ax.scatter(x, mis, c=agree, cmap="viridis", vmin=0, vmax=n_meas, s=14)
+        ax.scatter([best["params"][q]], [best["metrics"]["claims_misfit"]], marker="*", s=160,
+                   c="r", label="best")  # fmt: skip
+        ax.set_xlabel(q, fontsize=8)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("joint misfit (band widths)")
+    for ax in list(axes.flat)[len(paths_) :]:
+        ax.axis("off")
+    axes[0][0].legend(fontsize=7)
+    fig.colorbar(sc, ax=axes, label=f"claims agreeing (of {n_meas})")
+    fig.suptitle(f"{sweep.name}: {len(ok)} cases, best {best['metrics']['claims_agreeing']} of "
+                 f"{n_meas} claims, misfit {best['metrics']['claims_misfit']:.2f}",
+                 fontsize=9)  # fmt: skip
+    out = [folder / "claims_search.png"]
+    fig.savefig(out[0], dpi=110)
+    plt.close(fig)
+    if len(paths_) >= 2:
+        fig, ax = plt.subplots(figsize=(5.2, 4.2), constrained_layout=True)
+        x = np.array([r["params"][paths_[0]] for r in ok])
+        y = np.array([r["params"][paths_[1]] for r in ok])
+        sc = ax.scatter(x, y, c=mis, cmap="viridis_r", s=18)
+        ax.scatter([best["params"][paths_[0]]], [best["params"][paths_[1]]], marker="*", s=180,
+                   c="r", label="best")  # fmt: skip
+        fig.colorbar(sc, ax=ax, label="joint misfit (band widths)")
+        ax.set_xlabel(paths_[0], fontsize=8)
+        ax.set_ylabel(paths_[1], fontsize=8)
+        ax.legend(fontsize=7)
+        ax.set_title(f"{sweep.name}: the other parameters vary too", fontsize=8)
+        out.append(folder / "claims_map.png")
+        fig.savefig(out[-1], dpi=110)
+        plt.close(fig)
+    return out
+
+
+def _cell(v):
+    """Return a CSV cell: a scalar as it is, a list or table as JSON."""
+    import json
+
+    return json.dumps(v) if isinstance(v, list | dict) else v
 
 
 def write_table(records: list[dict], path: str | Path, sweep=None) -> Path:
@@ -104,5 +182,6 @@ def write_table(records: list[dict], path: str | Path, sweep=None) -> Path:
         w.writerow(["case_id", *pkeys, "status", *mkeys, "error"])
         for r in records:
             w.writerow([r["case_id"], *(r["params"].get(k) for k in pkeys), r["status"],
-                        *(r["metrics"].get(k) for k in mkeys), r["error"] or ""])  # fmt: skip
+                        *(_cell(r["metrics"].get(k)) for k in mkeys),
+                        r["error"] or ""])  # fmt: skip
     return path
