@@ -61,7 +61,7 @@ def test_claims_are_computed_from_the_results(smoke_study):
     """Every claim's numbers are the results' numbers (recomputed here for two)."""
     res = json.loads((smoke_study / "results.json").read_text())
     claims = {c["claim"]: c for c in res["seed_claims"]}
-    assert len(claims) == 10 and all(c["agrees"] in (True, False) for c in claims.values())
+    assert len(claims) == 11 and all(c["agrees"] in (True, False) for c in claims.values())
     case = {(c["rotor"], c["advance_ratio"], c["inflow"]): c for c in res["cases"]}
     b, s = case[("bo105-baseline", 0.25, "linear")], case[("bo105-smart", 0.25, "linear")]
     ratio = s["hub_loads_4rev"]["out_of_plane_force"] / b["hub_loads_4rev"]["out_of_plane_force"]
@@ -70,6 +70,9 @@ def test_claims_are_computed_from_the_results(smoke_study):
     lin = claims["Linear inflow predicts lower dampings than the free wake"]
     fw = case[("bo105-smart", 0.25, "free-wake")]["dampings"][0]["real_part_per_s"]
     assert lin["values"]["bo105-smart mu 0.25"][1] == pytest.approx(fw)
+    ln = case[("bo105-smart", 0.25, "linear")]["dampings"][0]["real_part_per_s"]
+    twice = claims["The free wake roughly doubles the lowest damping"]["values"]
+    assert twice["bo105-smart mu 0.25"] == pytest.approx(fw / ln)
 
 
 def test_report_is_self_contained(smoke_study):
@@ -82,7 +85,7 @@ def test_report_is_self_contained(smoke_study):
 def test_claims_table_and_csv_carry_unit_meaning_and_explanation(smoke_study):
     """Statement, seed's value, ours, unit, meaning, verdict, explanation: page and CSV."""
     rows = list(csv.DictReader((smoke_study / "seed_claims.csv").open()))
-    assert len(rows) == 10
+    assert len(rows) == 11
     assert {"claim", "seed_value", "measured", "unit", "meaning", "agrees", "link"} <= set(rows[0])
     assert all(r["unit"] and r["meaning"] and r["link"].startswith("docs/study.md#") for r in rows)
     page = (smoke_study / "report.html").read_text()

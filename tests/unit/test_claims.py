@@ -27,8 +27,8 @@ def test_seed_pattern_agrees_everywhere():
     v = _verdicts([
         _case("b", -0.020, 0.040, 10.0, damping=-0.30),
         _case("s", -0.026, 0.052, 40.0, fip=90.0, mip=105.0, damping=-0.25),
-        _case("b", -0.020, 0.040, 10.0, damping=-0.40, inflow="free-wake"),
-        _case("s", -0.026, 0.052, 40.0, fip=90.0, mip=105.0, damping=-0.35, inflow="free-wake"),
+        _case("b", -0.020, 0.040, 10.0, damping=-0.60, inflow="free-wake"),
+        _case("s", -0.026, 0.052, 40.0, fip=90.0, mip=105.0, damping=-0.50, inflow="free-wake"),
     ])  # fmt: skip
     assert all(v.values()), v
 
@@ -49,7 +49,7 @@ def test_lag_is_judged_by_magnitude_and_phase_wraps():
 def test_every_claim_states_its_unit_meaning_and_explanation():
     """Each claim says the seed's value, the unit, what the number is and where it is explained."""
     claims = seed_claims({"cases": [_case("b", -0.02, 0.04, 10.0), _case("s", -0.02, 0.04, 10.0)]})
-    assert len(claims) == 10
+    assert len(claims) == 11
     for c in claims:
         assert c["seed_value"] and c["unit"] and c["meaning"], c["claim"]
         assert c["link"].startswith("docs/study.md#"), c["claim"]
@@ -100,3 +100,19 @@ def test_distance_is_zero_exactly_where_a_claim_agrees():
     rev = [seed_like[0], _case("s", -0.026, 0.052, 40.0, fip=90.0, mip=105.0, damping=-0.45)]
     dm = {c["key"]: c for c in seed_claims({"cases": rev})}["damping_masses"]
     assert dm["agrees"] is False and math.isclose(dm["distance"], 0.15 / 0.30)
+
+
+def test_free_wake_doubling_is_judged_apart_from_the_order():
+    """Linear below the free wake is one claim; the free wake about doubling it another.
+
+    The seed's row 1 gives free wake / linear 2.1-2.3; a ratio of 1.2 keeps the order
+    (linear closer to zero) but is not "roughly double".
+    """
+    v = _verdicts([
+        _case("b", -0.020, 0.040, 10.0, damping=-0.30),
+        _case("s", -0.026, 0.052, 40.0, damping=-0.25),
+        _case("b", -0.020, 0.040, 10.0, damping=-0.36, inflow="free-wake"),
+        _case("s", -0.026, 0.052, 40.0, damping=-0.30, inflow="free-wake"),
+    ])  # fmt: skip
+    assert v["Linear inflow predicts lower dampings than the free wake"] is True
+    assert v["The free wake roughly doubles the lowest damping"] is False

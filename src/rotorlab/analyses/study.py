@@ -132,20 +132,36 @@ def _case_record(tr, inflow: str, stab, times: dict, free_wake=None) -> dict:
 
 def forward_flight_task(task: dict) -> list[dict]:
     """One rotor x flight of a forward-flight study: its linear and free-wake cases."""
-    from ..aero.freewake.wake import FreeWakeSettings
     from ..definition.flight import FlightCondition, WindTunnelTrim
+
+    return forward_flight_cases(
+        load_rotor(task["rotor"], relative_to=Path(task["base_dir"])),
+        FlightCondition(**task["flight"]),
+        WindTunnelTrim(**task["target"]),
+        task["inflows"],
+        task["numerics"],
+        task["stability"],
+        task["t0"],
+    )
+
+
+def forward_flight_cases(rotor, flight, target, inflows, numerics, stability_options,
+                         t0) -> list[dict]:  # fmt: skip
+    """Trim ``rotor`` at ``flight`` with each inflow; the study's case records.
+
+    ``numerics`` and ``stability_options`` are the study's ``Numerics`` and
+    ``StabilityOptions`` as dicts (``None``: no stability); ``t0`` starts the progress
+    clock.
+    """
+    from ..aero.freewake.wake import FreeWakeSettings
     from .freewake import free_wake_trim
     from .stability import stability
     from .trim import TrimSettings, trim
 
-    t0 = task["t0"]
-    rotor = load_rotor(task["rotor"], relative_to=Path(task["base_dir"]))
-    flight = FlightCondition(**task["flight"])
-    target = WindTunnelTrim(**task["target"])
-    num = task["numerics"]
+    num = numerics
     settings = TrimSettings(harmonics=num["harmonics"])
     label = f"{rotor.name} mu = {flight.advance_ratio:.2f}"
-    st = task["stability"]
+    st = stability_options
 
     def stab_of(tr, what):
         if st is None:
@@ -168,13 +184,13 @@ def forward_flight_task(task: dict) -> list[dict]:
     try:
         linear = trim(rotor, flight, target, settings=settings)
     except ConvergenceError as exc:  # every case of this rotor x flight needs it
-        return [failed(inflow, exc) for inflow in task["inflows"]]
+        return [failed(inflow, exc) for inflow in inflows]
     t_trim = time.perf_counter() - t
     cases = []
-    if "linear" in task["inflows"]:
+    if "linear" in inflows:
         stab, t_stab = stab_of(linear, "linear")
         cases.append(_case_record(linear, "linear", stab, {"trim": t_trim, "stability": t_stab}))
-    if "free-wake" in task["inflows"]:
+    if "free-wake" in inflows:
         _say(f"{label}: free-wake trim (wake -> inflow -> re-trim) ...", t0)
         wake = FreeWakeSettings(azimuth_step_deg=num["wake_step_deg"], free_turns=num["wake_turns"])
         t = time.perf_counter()

@@ -283,16 +283,24 @@ def evaluate_case(sweep_json: str, base_dir: str, params: dict) -> dict:
     return out
 
 
-def _claims_metrics(sweep, base_dir, expanded, specs, rotor) -> dict:
-    """Judge the seed's claims: ``rotor`` against the (possibly changed) reference rotor."""
-    from ..definition import load_rotor, rotor_from_dict
-    from ..results.claims import claims_misfit, seed_claims
+def _reference_rotor(sweep, base_dir, expanded, specs):
+    """Return the reference rotor as a dict, with the parameters both rotors share."""
+    from ..definition import load_rotor
 
     ref = load_rotor(sweep.reference_rotor, relative_to=Path(base_dir))
     shared = {k: v for k, v in expanded.items()
               if getattr(specs.get(k), "applies_to", "rotor") == "both"}  # fmt: skip
     ref_d, _ = apply_parameters(ref.model_dump(mode="python", exclude_none=True), {}, shared,
                                 specs)  # fmt: skip
+    return ref_d, shared
+
+
+def _claims_metrics(sweep, base_dir, expanded, specs, rotor) -> dict:
+    """Judge the seed's claims: ``rotor`` against the (possibly changed) reference rotor."""
+    from ..definition import rotor_from_dict
+    from ..results.claims import claims_misfit, seed_claims
+
+    ref_d, shared = _reference_rotor(sweep, base_dir, expanded, specs)
     args = (sweep.flights, sweep.target, sweep.harmonics, sweep.max_frequency_per_rev)
     key = json.dumps([ref_d, [f.model_dump() for f in args[0]], args[1].model_dump(), *args[2:]],
                      sort_keys=True)  # fmt: skip
@@ -313,6 +321,57 @@ def _claims_metrics(sweep, base_dir, expanded, specs, rotor) -> dict:
     }  # fmt: skip
     out.update({f"distance_{c['key']}": c["distance"] for c in measured})
     return out
+
+
+def claims_study(sweep: SweepDefinition, base_dir: Path, params: dict,
+                 inflows=("linear", "free-wake"), numerics=None, workers: int = 1) -> dict:  # fmt: skip
+    """Run one case of a ``seed_claims`` sweep as the seed study: both inflows, all claims.
+
+    The sweep judges linear inflow only (a free-wake trim costs ten linear ones); this
+    runs the case's two rotors at the sweep's flights with ``inflows`` (the study's
+    ``Numerics`` defaults unless ``numerics`` is given), Floquet stability, and returns a
+    ``results.json``-like dict: ``cases`` and ``seed_claims``.
+    """
+    from concurrent.futures import ProcessPoolExecutor
+
+    from ..definition import load_rotor
+    from ..definition.study import Numerics, StabilityOptions
+    from ..results.claims import seed_claims
+
+    expanded = expand_tied(sweep, params)
+    specs = parameter_specs(sweep)
+    ref_d, _ = _reference_rotor(sweep, base_dir, expanded, specs)
+    base = load_rotor(sweep.rotor, relative_to=Path(base_dir))
+    rot_d, _ = apply_parameters(base.model_dump(mode="python", exclude_none=True), {}, expanded,
+                                specs)  # fmt: skip
+    num = (numerics or Numerics()).model_dump()
+    st = StabilityOptions(max_frequency_per_rev=sweep.max_frequency_per_rev).model_dump()
+    t0 = time.perf_counter()
+    jobs = [(d, f.model_dump(), sweep.target.model_dump(), list(inflows), num, st, t0)
+            for f in sweep.flights for d in (ref_d, rot_d)]  # fmt: skip
+    if workers > 1:
+        with ProcessPoolExecutor(workers) as pool:
+            parts = list(pool.map(_claims_study_job, jobs))
+    else:
+        parts = [_claims_study_job(j) for j in jobs]
+    cases = [c for part in parts for c in part]
+    for c in cases:
+        c.pop("tip_deflection", None)
+    return {"cases": cases, "seed_claims": seed_claims({"cases": cases}), "params": params}
+
+
+def _claims_study_job(job):
+    """One rotor x flight of ``claims_study`` (a worker process)."""
+    from ..definition import rotor_from_dict
+    from ..definition.flight import FlightCondition, WindTunnelTrim
+    from ..threads import limit_worker_threads
+    from .study import forward_flight_cases
+
+    rotor_d, flight, target, inflows, num, st, t0 = job
+    limit_worker_threads(1)
+    return forward_flight_cases(rotor_from_dict(rotor_d, source="claims study"),
+                                FlightCondition(**flight), WindTunnelTrim(**target), inflows,
+                                num, st, t0)  # fmt: skip
 
 
 def _run_case(sweep_json, base_dir, params):

@@ -277,7 +277,8 @@ def seed_claims(results: dict) -> list[dict]:
     for rotor in rotors:
         for (r, m, inflow), c in sorted(cases.items()):
             f = cases.get((r, m, "free-wake"))
-            if r == rotor and inflow == "linear" and f is not None and c.get("dampings"):
+            if (r == rotor and inflow == "linear" and f is not None and c.get("dampings")
+                    and f.get("dampings")):  # fmt: skip
                 lin_fw.append((f"{rotor} mu {m:.2f}", c, f))
     out.append(
         _claim(
@@ -295,4 +296,29 @@ def seed_claims(results: dict) -> list[dict]:
             distance=_damping_order,
         )
     )
+    out.append(
+        _claim(
+            "damping_free_wake",
+            "The free wake roughly doubles the lowest damping",
+            "tables 1-2, row 1: free wake / linear inflow "
+            + ", ".join(f"{r:.2f}" for r in _seed_row1_ratios()),
+            lin_fw,
+            lambda lin, fw: _least(fw) / _least(lin),
+            lambda v: 1.5 <= v <= 3.0,
+            "free wake / linear least-damped real part in [1.5, 3]",
+            seed_value=f"{min(_seed_row1_ratios()):.2f} .. {max(_seed_row1_ratios()):.2f}",
+            unit="ratio",
+            meaning="free wake / linear least-damped real part, per rotor and flight",
+            link=DAMPING_DOC,
+            distance=lambda v: _outside_ratio(v, 1.5, 3.0),
+        )
+    )
     return out
+
+
+def _seed_row1_ratios() -> list[float]:
+    """Free wake / linear of the seed's least-damped row, per rotor and table."""
+    from .seed_tables import SEED_DAMPING_TABLES
+
+    return [t[("free-wake", role)][0] / t[("linear", role)][0]
+            for t in SEED_DAMPING_TABLES.values() for role in ("baseline", "smart")]  # fmt: skip
