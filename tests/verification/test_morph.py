@@ -169,3 +169,30 @@ def test_heavy_tip_mass_erodes_hover_stability():
     assert heavy > 2 * m040  # heavy is closer to zero (less damped) by more than half
     assert m025 <= m040 < 0
     assert math.isfinite(heavy)
+
+
+def test_rod_along_the_whole_cantilever_buckles_it_at_the_pole_directed_load():
+    """A straight rod pulls its anchors back into line: the buckling load is pi^2 EI / L^2.
+
+    A rod on the axis (no couples) from the clamp to the tip of a non-rotating uniform
+    cantilever compresses it by the rod force ``P`` and, staying straight, points its pull
+    at the root anchor: Timoshenko & Gere, *Theory of Elastic Stability*, sec. 2.6 (a load
+    directed through a fixed point at distance ``c`` from the tip: ``tan kL = k (L - c)``,
+    here ``c = L``, so ``kL = pi``).  A rod force fixed in direction would buckle it at a
+    quarter of that (Euler's cantilever, ``kL = pi / 2``).  The stiffness is linear in
+    ``P``, ``K(P) = K0 + P K1``; the critical ``P`` is the smallest positive root of
+    ``det(K0 + P K1) = 0``.
+    """
+    from scipy.linalg import eigvals
+
+    from rotorlab.analyses.modes import linear_matrices
+
+    def stiffness(force):
+        beam = _beam(1e-6, 1e-6, L, force=force, offset=0.0)
+        flap = beam.slices["flap"]
+        return linear_matrices(beam, None, 0.0, 1e-6)[2][flap, flap]
+
+    k0, k1 = stiffness(1e-9), (stiffness(1.0e4) - stiffness(1e-9)) / 1.0e4
+    lam = eigvals(k0, -k1)
+    p_cr = min(x.real for x in lam if abs(x.imag) < 1e-6 * abs(x) and x.real > 0)
+    assert p_cr == pytest.approx(math.pi**2 * EI / L**2, rel=5e-3)

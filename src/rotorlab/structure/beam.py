@@ -131,6 +131,19 @@ class SMALoad:
     control pitch plus the built-in twist at the anchor (the elastic twist there is a
     higher-order correction, neglected).
 
+    The rod is straight between its anchors, so its potential is ``F l(q)`` with ``l`` its
+    current length.  Expanded, ``l = L + (u_b - u_a) + h (...) + [(v_b - v_a)^2 + (w_b -
+    w_a)^2] / (2 L)``: the axial part is the compression ``F`` of the section between the
+    anchors (in the tension of the geometric stiffness, ``compression_w``), the ``h`` part
+    the couples, and the quadratic lateral part a stiffness ``(F / L) d d^T`` with ``d``
+    the difference of the shape functions' values at the anchors
+    (:meth:`lateral_stiffness`): a rod in tension pulls its anchors back into line.
+    Without it a rod along a whole non-rotating cantilever would buckle it at ``pi^2 EI /
+    (4 L^2)``; with it the load points at the root anchor and the critical load is ``pi^2
+    EI / L^2`` (Timoshenko & Gere, *Theory of Elastic Stability*, 2nd ed., sec. 2.6, a load
+    directed through a fixed point).  The anchors' offset ``h`` turned by the elastic twist
+    (``h phi`` against ``v``) is neglected.
+
     Attributes
     ----------
     force : float
@@ -141,6 +154,10 @@ class SMALoad:
         Built-in twist at the anchors (rad).
     lag_slope, flap_slope : (n_functions, 2) arrays
         Shape-function slopes at the anchors (1/m).
+    lag_value, flap_value : (n_functions, 2) arrays
+        Shape-function values at the anchors (1).
+    length : float
+        ``L = b - a`` (m).
     """
 
     force: float
@@ -148,6 +165,22 @@ class SMALoad:
     twist: np.ndarray
     lag_slope: np.ndarray
     flap_slope: np.ndarray
+    lag_value: np.ndarray | None = None
+    flap_value: np.ndarray | None = None
+    length: float = 0.0
+
+    def lateral_stiffness(self, n_lag: int, n_flap: int, n_torsion: int):
+        """``(F / L) d d^T`` in the lag and flap blocks (n_dof, n_dof), N/m per unit q."""
+        n = n_lag + n_flap + n_torsion
+        k = np.zeros((n, n))
+        if self.lag_value is None or self.length <= 0:
+            return k
+        dv = self.lag_value[:, 1] - self.lag_value[:, 0]
+        dw = self.flap_value[:, 1] - self.flap_value[:, 0]
+        c = self.force / self.length
+        k[:n_lag, :n_lag] = c * np.outer(dv, dv)
+        k[n_lag : n_lag + n_flap, n_lag : n_lag + n_flap] = c * np.outer(dw, dw)
+        return k
 
     def generalized_force(self, theta_c, n_lag: int, n_flap: int, n_torsion: int):
         """``Q`` of the couples (..., n_dof) at control pitch ``theta_c`` (rad)."""
@@ -238,8 +271,8 @@ class BeamModel:
         r = np.concatenate(out, axis=-1)
         for act in self.actuators:
             r = r - act.generalized_force(theta_c, self.n_lag, self.n_flap, self.n_torsion)
-        if self._root_spring_matrix is not None:
-            r = r + q @ self._root_spring_matrix
+        if self._spring_matrix is not None:
+            r = r + q @ self._spring_matrix
         if self._root_damping_matrix is not None:  # lag damper, linear in the rates
             r = r + qd @ self._root_damping_matrix
         return r
@@ -297,8 +330,8 @@ class BeamModel:
                             H[..., rows, :] += basis * d[a][..., None, :]
                 J += H @ np.swapaxes(e, -1, -2)
             out[x] = J
-        if self._root_spring_matrix is not None and "q" in out:
-            out["q"] = out["q"] + self._root_spring_matrix.T
+        if self._spring_matrix is not None and "q" in out:
+            out["q"] = out["q"] + self._spring_matrix.T
         if self._root_damping_matrix is not None and "qd" in out:
             out["qd"] = out["qd"] + self._root_damping_matrix.T
         return out
@@ -571,6 +604,16 @@ class BeamModel:
         """Hinge springs and pitch link in modal coordinates (None without any)."""
         return self._root_matrices[0]
 
+    @cached_property
+    def _spring_matrix(self):
+        """Root springs plus the SMA rods' lateral stiffness (None without either)."""
+        k = self._root_spring_matrix
+        if not self.actuators:
+            return k
+        rods = sum(a.lateral_stiffness(self.n_lag, self.n_flap, self.n_torsion)
+                   for a in self.actuators)  # fmt: skip
+        return rods if k is None else k + rods
+
     @property
     def _root_damping_matrix(self):
         """Lag damper in modal coordinates (None without one)."""
@@ -692,6 +735,9 @@ def build_beam(
                 twist=sec("twist", np.array([ra, rb])),
                 lag_slope=shapes["lag"](ends, 1),
                 flap_slope=shapes["flap"](ends, 1),
+                lag_value=shapes["lag"](ends, 0),
+                flap_value=shapes["flap"](ends, 0),
+                length=rb - ra,
             )
         )
         compression += act.tension * np.where((r >= ra) & (r <= rb), weight, 0.0)
