@@ -20,12 +20,30 @@ Runs (or resumes, ``--store``) the bundled sweep ``seed-claims-search`` -- the s
 from __future__ import annotations
 
 import argparse
+import itertools
 import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
+
+BANDS = {
+    "trim": "largest control change < 0.5 deg",
+    "lag_mean": "+15 .. +45 %",
+    "flap_amplitude": "+15 .. +45 %",
+    "torsion": "mean within 0.1 deg (amplitude within 10 %)",
+    "flap_phase": "within 10 deg",
+    "in_plane_4rev": "ratio 0.8 .. 1.0",
+    "out_of_plane_4rev": "ratio 3 .. 5",
+    "moments_4rev": "ratio 0.8 .. 1.25",
+    "damping_masses": "baseline < smart < 0 (smart's real part shown, 1/s)",
+}
+
+
+def _first(v):
+    """Return the number a claim's value leads with (torsion: the mean; damping: smart)."""
+    return float(v[0]) if isinstance(v, list | tuple) else float(v)
 
 
 def _short(path):
@@ -73,18 +91,57 @@ def main(argv=None) -> int:
                           for r in ok]) for k in keys}  # fmt: skip
     dist = {k: np.array([r["metrics"][f"distance_{k}"] for r in ok]) for k in keys}
     pv = {q: np.array([r["params"][q] for r in ok]) for q in paths}
-    print("| claim | cases agreeing | smallest distance | follows most (rank corr.) |")
-    print("|---|---|---|---|")
+    print("| claim | band | range over the cases | cases agreeing | smallest distance | "
+          "follows most (rank corr.) |")  # fmt: skip
+    print("|---|---|---|---|---|---|")
     for k in keys:
-        corr = {q: spearmanr(pv[q], dist[k]).statistic for q in paths}
-        top = max(corr, key=lambda q: abs(np.nan_to_num(corr[q])))
+        vals = [_first(v) for r in ok for c in r["metrics"]["claims"] if c["key"] == k
+                for v in c["values"].values()]  # fmt: skip
+        if np.ptp(dist[k]) == 0:
+            follows = "- (distance constant)"
+        else:
+            corr = {q: spearmanr(pv[q], dist[k]).statistic for q in paths}
+            top = max(corr, key=lambda q: abs(np.nan_to_num(corr[q])))
+            follows = f"{_short(top)} ({corr[top]:+.2f})"
         print(
-            f"| {names[k]} | {100 * agree[k].mean():.0f} % | {dist[k].min():.2f} | "
-            f"{_short(top)} ({corr[top]:+.2f}) |"
+            f"| {names[k]} | {BANDS.get(k, '')} | {min(vals):+.3g} .. {max(vals):+.3g} | "
+            f"{100 * agree[k].mean():.0f} % | {dist[k].min():.2f} | {follows} |"
         )
     print(
         "\n(distance in band widths, 0 inside the band; a positive correlation: the "
         "distance grows with the parameter)\n"
+    )
+    # The claims' values against the parameter they follow most: bins of the chordwise
+    # offset, each claim's value at the seed's mu = 0.25 (linear inflow), the bin's range.
+    q0 = paths[0]
+    edges = np.linspace(*next(p.range for p in sweep.parameters if p.path == q0), 9)
+    show = ["trim", "lag_mean", "flap_amplitude", "torsion", "in_plane_4rev",
+            "out_of_plane_4rev"]  # fmt: skip
+
+    def at_high_mu(r, k):
+        c = next(c for c in r["metrics"]["claims"] if c["key"] == k)
+        return _first(c["values"].get("mu 0.25 linear", next(iter(c["values"].values()))))
+
+    print(f"By {_short(q0)} (m; positive ahead of the elastic axis), mu = 0.25 linear inflow, "
+          "each cell the range over the bin's cases (the other parameters vary):\n")  # fmt: skip
+    print("| " + _short(q0) + " | cases | " + " | ".join(names[k] for k in show) + " |")
+    print("|---|---|" + "---|" * len(show))
+    for lo, hi in itertools.pairwise(edges):
+        sel = [
+            r
+            for r in ok
+            if lo <= r["params"][q0] < hi or (hi == edges[-1] and r["params"][q0] == hi)
+        ]
+        if not sel:
+            continue
+        cells = []
+        for k in show:
+            v = [at_high_mu(r, k) for r in sel]
+            cells.append(f"{min(v):+.3g} .. {max(v):+.3g}")
+        print(f"| {lo:+.3f} .. {hi:+.3f} | {len(sel)} | " + " | ".join(cells) + " |")
+    print(
+        "\n(trim: largest control change, deg; lag mean and flap amplitude: smart / baseline "
+        "- 1, %; torsion: the change of the mean tip twist, deg; 4/rev: smart / baseline)\n"
     )
     never = [
         (a, b)
