@@ -407,6 +407,33 @@ def render_html(results: dict, folder: Path, figures: dict[str, Path]) -> str:
     return "\n".join(out)
 
 
+def damping_columns(cases, rotors):
+    """Return the columns of the seed's damping layout for the cases of one flight.
+
+    Returns
+    -------
+    inflows : list of str
+        Linear first, then the free wake, then any other inflow.
+    by : dict
+        The cases by (inflow, rotor).
+    cols : list of tuple
+        The columns, (inflow, rotor), inflow by inflow.
+    roles : dict
+        "baseline" (the study's first rotor, without masses) or "smart" (its second).
+    """
+    inflows = [i for i in ("linear", "free-wake") if any(c["inflow"] == i for c in cases)]
+    inflows += sorted({c["inflow"] for c in cases} - set(inflows))
+    by = {(c["inflow"], c["rotor"]): c for c in cases}
+    cols = [(i, r) for i in inflows for r in rotors if (i, r) in by]
+    roles = {r: ("baseline", "smart")[k] for k, r in enumerate(rotors[:2])}
+    return inflows, by, cols, roles
+
+
+def zeta_percent(mode: dict) -> float:
+    """Return a stored mode's damping ratio in percent, negative stable (the seed's unit)."""
+    return -100.0 * mode["damping_ratio"]
+
+
 def _damping_table(cases, rotors, seed: bool) -> str:
     """Return the lowest dampings in the seed's tables 1-2 layout (rows rank, columns case).
 
@@ -415,11 +442,7 @@ def _damping_table(cases, rotors, seed: bool) -> str:
     when the study declares the seed's claims, and in small print the real part (1/s),
     the mode and its frequency.  Ranks are the study's: the least damped by real part.
     """
-    inflows = [i for i in ("linear", "free-wake") if any(c["inflow"] == i for c in cases)]
-    inflows += sorted({c["inflow"] for c in cases} - set(inflows))
-    by = {(c["inflow"], c["rotor"]): c for c in cases}
-    cols = [(i, r) for i in inflows for r in rotors if (i, r) in by]
-    roles = {r: ("baseline", "smart")[k] for k, r in enumerate(rotors[:2])}
+    inflows, by, cols, roles = damping_columns(cases, rotors)
     head1 = (
         "<tr><th class='l' rowspan='2'>rank</th>"
         + "".join(
@@ -451,7 +474,7 @@ def _damping_table(cases, rotors, seed: bool) -> str:
                 cells.append("<td></td>")
                 continue
             m = d[k]
-            zeta = -100.0 * m["damping_ratio"]
+            zeta = zeta_percent(m)
             ref = (
                 seed_dampings(c["advance_ratio"], inflow, roles[r]) if seed and r in roles else None
             )
