@@ -181,10 +181,18 @@ def render_damping(results: dict) -> str:
     return "\n".join(out)
 
 
-def machine() -> dict:
-    """Return the machine as recorded beside a run: cores, load average now, platform."""
+def machine(load_before=None) -> dict:
+    """Return the machine as recorded beside a run: cores, load average now, platform.
+
+    Parameters
+    ----------
+    load_before : sequence of float, optional
+        ``os.getloadavg()`` taken before the run (it shows whether the machine was
+        shared; the load at the end counts the run's own workers).
+    """
     return {
         "cpu_count": os.cpu_count(),
+        "load_average_before": list(load_before) if load_before is not None else None,
         "load_average": list(os.getloadavg()),
         "platform": f"{platform.system()} {platform.machine()}, Python {platform.python_version()}",
     }
@@ -232,9 +240,13 @@ def render_times(results: dict, command: str | None = None, host: dict | None = 
     how = f"`{command}`" if command else "a stored `results.json`"
     if host:
         load = ", ".join(f"{x:.2f}" for x in host["load_average"])
+        if host.get("load_average_before") is not None:
+            before = ", ".join(f"{x:.2f}" for x in host["load_average_before"])
+            load = f"{before} before the run and {load}"
         out.append(
             f"Produced by {how} (study `{results['study']}`) on {host['cpu_count']} cores, "
-            f"load average {load} (1, 5, 15 min) at the end, {host['platform']}."
+            f"load average {load} at the end (1, 5, 15 min; the run's own workers count in "
+            f"the one at the end), {host['platform']}."
         )
     else:
         out.append(f"Produced from {how} (study `{results['study']}`); machine not recorded.")
@@ -326,8 +338,10 @@ def main(argv=None):
     if bool(args.results) == args.run:
         ap.error("give a results.json or --run (one of them)")
     if args.run:
+        before = os.getloadavg()
         results = run_seed_study(args.workers)
-        command, host = RUN_COMMAND if args.write else RUN_COMMAND[: -len(" --write")], machine()
+        command = RUN_COMMAND if args.write else RUN_COMMAND.removesuffix(" --write")
+        host = machine(before)
     else:
         results = json.loads(Path(args.results).read_text(encoding="utf-8"))
         command, host = None, None

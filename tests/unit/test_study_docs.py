@@ -109,7 +109,8 @@ def test_a_missing_marker_fails(results, tmp_path, capsys):
 def test_claim_verdicts_and_numbers_are_rendered(results):
     """The verdict count, a claim's verdict and its per-case numbers appear."""
     blocks = render(results, command="the command", host={
-        "cpu_count": 2, "load_average": [1.0, 1.5, 2.0], "platform": "some OS"})  # fmt: skip
+        "cpu_count": 2, "load_average": [1.0, 1.5, 2.0], "platform": "some OS",
+        "load_average_before": [0.5, 0.5, 0.5]})  # fmt: skip
     claims = blocks["claims"]
     four = next(x for x in claims.split("\n") if x.startswith("| Out-of-plane 4/rev"))
     assert "| agrees |" in four and "0.15 lin: 4" in four and "0.15 FW: 4" in four
@@ -122,6 +123,8 @@ def test_claim_verdicts_and_numbers_are_rendered(results):
     assert "the seed's table 1" in blocks["damping"]
     assert "| 700 | 70.0 |" in blocks["loads"]
     assert "`the command`" in blocks["times"] and "2 cores" in blocks["times"]
+    assert "0.50, 0.50, 0.50 before the run and 1.00, 1.50, 2.00" in blocks["times"]
+    assert "machine not recorded" in render(results)["times"]
     assert "1.00, 1.50, 2.00" in blocks["times"] and "| 8 |" in blocks["times"]
 
 
