@@ -14,8 +14,8 @@ script writes them:
   tables 1-2 (the report's columns, ``rotorlab.results.study_report``), the damping ratio
   in percent beside the seed's value (``rotorlab.results.seed_tables``);
 - ``times``: the stage times of every case (``times_s``), their sums, the wall time, the
-  parallel efficiency, and how the run was produced (command, cores, load average at the
-  end, platform).
+  parallel efficiency, and how the run was produced (command, cores, load average before
+  the run and at its end, platform).
 
 It reads a ``results.json`` or, with ``--run``, runs the bundled ``seed-forward-flight``
 study into a temporary folder (then the machine is recorded too).  Without ``--write`` it
@@ -55,7 +55,11 @@ _INFLOW = {"linear": "lin", "free-wake": "FW"}
 _ROLE = {"baseline": "without masses", "smart": "with masses"}
 
 
-class MarkerError(ValueError):
+class StudyDocsError(ValueError):
+    """The results or the document cannot give the generated blocks."""
+
+
+class MarkerError(StudyDocsError):
     """A generated block's marker comments are missing, repeated or out of order."""
 
 
@@ -107,7 +111,7 @@ def claims_summary(claims: list[dict]) -> str:
 def render_claims(results: dict) -> str:
     """Return the seed-claims block: the verdict count and the table."""
     if "seed_claims" not in results:
-        raise MarkerError("the results have no seed_claims (a study without seed_claims = true)")
+        raise StudyDocsError("the results have no seed_claims (a study without seed_claims = true)")
     claims = results["seed_claims"]
     rows = [
         claims_summary(claims),
@@ -353,7 +357,7 @@ def main(argv=None):
             return 0
         text = args.doc.read_text(encoding="utf-8")
         args.doc.write_text(replace_blocks(text, blocks), encoding="utf-8")
-    except (MarkerError, OSError) as e:
+    except (StudyDocsError, OSError) as e:
         print(f"study_docs: {args.doc}: {e}", file=sys.stderr)
         return 2
     print(f"wrote {len(blocks)} blocks into {args.doc}", file=sys.stderr)
