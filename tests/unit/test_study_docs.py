@@ -117,7 +117,7 @@ def test_claim_verdicts_and_numbers_are_rendered(results):
     lag = next(x for x in claims.split("\n") if x.startswith("| Mean tip lag"))
     assert "not measured" in lag  # no mu = 0.25 cases
     n = sum(1 for c in results["seed_claims"] if c["agrees"] is True)
-    assert f"**{n} of 10 claims agree**" in claims
+    assert f"**{n} of {len(results['seed_claims'])} claims agree**" in claims
     assert "\\|smart\\|" in claims  # a bar in a cell is escaped
     assert "-0.25 / -0.73 (lag 3.50/rev, -0.390 1/s)" in blocks["damping"]
     assert "the seed's table 1" in blocks["damping"]
