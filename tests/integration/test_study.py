@@ -30,7 +30,7 @@ def test_bundled_studies_load():
         ('name = "x"\nkind = "hover-morphing"\nrotors = ["a"]\nhover_thrust = 1.0\nspeed = 1\n',
          "speed"),
         ('name = "x"\nkind = "hover-morphing"\nrotors = ["a"]\nhover_thrust = 1.0\n'
-         "seed_claims = true\n", "seed_claims"),
+         'seed_claims = "yes"\n', "seed_claims"),
     ],
 )  # fmt: skip
 def test_bad_study_files_name_the_field(tmp_path, text, field):
@@ -156,7 +156,15 @@ def test_hover_morphing_study(tmp_path):
     assert d["bo105-morph-masses"] < d["bo105-morph-sma30"] < d["bo105-morph-mrf75"] < 0
     rows = list(csv.DictReader((tmp_path / "morphing.csv").open()))
     assert len(rows) == 5
-    assert (tmp_path / "report.html").read_text().count("data:image/png;base64,") == 2
+    page = (tmp_path / "report.html").read_text()
+    assert page.count("data:image/png;base64,") == 2
+    # the study declares the seed's claims: its section-2 values beside ours, typed once
+    from rotorlab.results.seed_tables import SEED_SECTION2
+
+    seed = {r["rotor"]: r["seed_delta_theta_deg"] for r in rows}
+    assert float(seed["bo105-morph-masses"]) == SEED_SECTION2["bo105-morph-masses"][0] == -2.2
+    assert seed["bo105-smart-hover-morph"] == ""  # the seed gives words, no number
+    assert "seed&#x27;s Delta theta, deg" in page and "beak profile" in page
 
 
 def test_a_case_that_cannot_trim_is_reported_not_fatal(tmp_path):

@@ -309,4 +309,13 @@ def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None
         from ..results.claims import seed_claims
 
         out["seed_claims"] = seed_claims(out)
+    if study.kind == "hover-morphing" and study.seed_claims:
+        from ..results.seed_tables import SEED_SECTION2
+
+        out["seed_section2"] = [
+            {"rotor": c["rotor"], "delta_theta_deg": c["delta_theta_deg"],
+             "seed_delta_theta_deg": SEED_SECTION2[c["rotor"]][0],
+             "seed_statement": SEED_SECTION2[c["rotor"]][1]}
+            for c in out["cases"] if c["rotor"] in SEED_SECTION2
+        ]  # fmt: skip
     return out

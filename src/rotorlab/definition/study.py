@@ -9,10 +9,12 @@ problem reported with its field).  Two kinds:
   ``hover_thrust`` and its morphing ``Delta theta`` measured against its non-actuated
   self (``rotorlab.analyses.morph``).
 
-A forward-flight study that reproduces the seed paper sets ``seed_claims = true``: its
-results then carry the seed-claims table (``rotorlab.results.claims``, first rotor the
-baseline, second the smart one) and its report the seed's numbers beside ours.  A
-user's own study leaves it out (default false) and gets neither.
+A study that reproduces the seed paper sets ``seed_claims = true``: a forward-flight
+study's results then carry the seed-claims table (``rotorlab.results.claims``, first
+rotor the baseline, second the smart one) and its report the seed's damping tables beside
+ours; a hover-morphing study's results and report carry the seed's section-2 value of
+each bundled configuration beside ours (``rotorlab.results.seed_tables.SEED_SECTION2``).
+A user's own study leaves it out (default false) and gets neither.
 
 Rotors are bundled names or files relative to the study file.
 """
@@ -93,9 +95,6 @@ class StudyDefinition(DefinitionModel):
                 raise ValueError("a forward-flight study needs a [target] (thrust, moments)")
         elif self.hover_thrust is None:
             raise ValueError("a hover-morphing study needs hover_thrust (N)")
-        if self.seed_claims and self.kind != "forward-flight":
-            raise ValueError("seed_claims = true is only for a forward-flight study "
-                             "(the seed's claims are about forward flight)")  # fmt: skip
         if len(set(self.rotors)) != len(self.rotors):
             raise ValueError(f"rotors are listed twice: {self.rotors}")
         return self

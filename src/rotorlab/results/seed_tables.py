@@ -6,6 +6,10 @@ percent, ``zeta = -100 Re/|lambda|`` signed so that negative is stable (docs/stu
 "Damping units").  Columns: linear inflow without / with masses, free-wake inflow
 without / with masses; "baseline" is the rotor without masses (a study's first rotor),
 "smart" the one with them (its second).
+
+Section 2 (hover at 25 kN, the morphing ``Delta theta`` of each device configuration,
+deg, from its text), keyed by the bundled rotor that models the configuration
+(docs/smart-device.md): a value, or the seed's words where it gives none.
 """
 
 from __future__ import annotations
@@ -26,6 +30,17 @@ SEED_DAMPING_TABLES: dict[float, dict[tuple[str, str], tuple[float, float, float
     },
 }
 SEED_TABLE_NUMBER = {0.15: 1, 0.25: 2}
+
+SEED_SECTION2: dict[str, tuple[float | None, str]] = {
+    "bo105-morph-mrf75": (-0.11, "MRF alone, K_MRF 75 % (a stiffness reduction)"),
+    "bo105-morph-sma30": (-0.24, "SMA alone, 30 ribbons"),
+    "bo105-morph-mrf50-sma30": (-0.26, "MRF 50 % and SMA"),
+    "bo105-morph-masses": (
+        -2.2,
+        "m1 = m2 = 0.25 kg, M = 1.5 kg, MRF 50 %, 15 ribbons: 44 % of the requirement",
+    ),
+    "bo105-smart-hover-morph": (None, "beak profile reached; the blade is unstable"),
+}
 
 
 def seed_dampings(advance_ratio: float, inflow: str, role: str):

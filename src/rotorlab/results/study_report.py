@@ -64,6 +64,7 @@ def write_csv(results: dict, folder: Path) -> list[Path]:
     folder.mkdir(parents=True, exist_ok=True)
     paths = []
     if results["kind"] == "hover-morphing":
+        seed = {d["rotor"]: d for d in results.get("seed_section2", [])}
         rows = [
             {
                 "rotor": c["rotor"],
@@ -72,9 +73,12 @@ def write_csv(results: dict, folder: Path) -> list[Path]:
                 "tip_flap_actuated_m": c["tip_flap_actuated_m"],
                 "tip_flap_non_actuated_m": c["tip_flap_non_actuated_m"],
                 "collective_actuated_deg": c["collective_deg"]["actuated"],
+                **({"seed_delta_theta_deg": seed.get(c["rotor"], {}).get("seed_delta_theta_deg"),
+                    "seed_statement": seed.get(c["rotor"], {}).get("seed_statement", "")}
+                   if seed else {}),
             }
             for c in results["cases"]
-        ]
+        ]  # fmt: skip
         paths.append(_write_rows(folder / "morphing.csv", rows))
         return paths
     controls, loads, damp, tips = [], [], [], []
@@ -362,12 +366,31 @@ def render_html(results: dict, folder: Path, figures: dict[str, Path]) -> str:
                     "masses; shaded: MRF zone."))  # fmt: skip
     if results["kind"] == "hover-morphing":
         out.append("<h2>Hover morphing</h2>")
-        out.append(_table(
-            ["rotor", "Delta theta, deg", "requirement, deg", "tip flap actuated, m",
-             "tip flap non-actuated, m"],
-            [[c["rotor"], c["delta_theta_deg"], c["requirement_deg"], c["tip_flap_actuated_m"],
-              c["tip_flap_non_actuated_m"]] for c in results["cases"]],
-        ))  # fmt: skip
+        seed = {d["rotor"]: d for d in results.get("seed_section2", [])}
+        head = [
+            "rotor",
+            "Delta theta, deg",
+            "requirement, deg",
+            "tip flap actuated, m",
+            "tip flap non-actuated, m",
+        ]
+        rows = [
+            [
+                c["rotor"],
+                c["delta_theta_deg"],
+                c["requirement_deg"],
+                c["tip_flap_actuated_m"],
+                c["tip_flap_non_actuated_m"],
+            ]
+            for c in results["cases"]
+        ]
+        if seed:  # a study that declares the seed's claims: its section 2 beside ours
+            head += ["seed's Delta theta, deg", "seed's configuration and words"]
+            for row, c in zip(rows, results["cases"], strict=True):
+                d = seed.get(c["rotor"], {})
+                v = d.get("seed_delta_theta_deg")
+                row += ["-" if v is None else v, d.get("seed_statement", "")]
+        out.append(_table(head, rows))  # fmt: skip
         best = min(results["cases"], key=lambda c: c["delta_theta_deg"])
         out.append(_img(figures["morphing"], f"Largest anhedral: {best['rotor']} "
                         f"({best['delta_theta_deg']:.2f} deg)."))  # fmt: skip
