@@ -2,7 +2,7 @@
 
 The seed's blade with m1 = m2 = 0.25 kg, M = 1.5 kg, MRF 50 % and 15 SMA ribbons morphs
 by -2.2 deg in hover at 25 kN, and the seed finds the fully actuated blade unstable;
-``bo105-morph-masses`` gives -0.70 deg and stays stable.  This script runs the bundled
+``bo105-morph-masses`` gives -0.64 deg and stays stable.  This script runs the bundled
 sweep ``seed-section2-gaps`` (the masses' vertical offset x the tip region's flap
 stiffness x the SMA rod's lever and outboard end; ``rotorlab sweep seed-section2-gaps``
 computes the same cases) and prints, as Markdown:

@@ -140,9 +140,9 @@ def test_seed_section2_ranking(seed_cases):
     # Seed section 2: MRF alone, stiffness reduced by 75 %: -0.11 deg; SMA alone (15 kN):
     # -0.24 deg; MRF 50 % + SMA: -0.26 deg; masses (M = 1.5 kg) + MRF + 15 ribbons:
     # -2.2 deg.  Our blade data differ, so the check is the ranking: the MRF alone least
-    # (under half of what the SMA does in the seed, -0.13 against -0.23 deg here), SMA
-    # more, MRF + SMA a little more than SMA alone, masses dominate; every actuated case
-    # bends the tip down.
+    # (under half of what the SMA does in the seed; -0.13 against -0.18 deg here, with the
+    # rod's lateral stiffness), SMA more, MRF + SMA more than SMA alone (-0.32 deg), masses
+    # dominate (-0.64 deg); every actuated case bends the tip down.
     d = seed_cases
     assert d["bo105-morph-sma30"] < d["bo105-morph-mrf75"] < 0
     assert abs(d["bo105-morph-mrf75"]) < 0.75 * abs(d["bo105-morph-sma30"])
