@@ -22,9 +22,7 @@ from __future__ import annotations
 import argparse
 import itertools
 import sys
-import tempfile
 import time
-from pathlib import Path
 
 import numpy as np
 
@@ -54,7 +52,7 @@ def main(argv=None) -> int:
     """Run or resume the search and print its tables."""
     from scipy.stats import spearmanr
 
-    from rotorlab.analyses.sweep import SweepStore, best_designs, claims_study, run_sweep
+    from rotorlab.analyses.sweep import best_designs, claims_study, sweep_records
     from rotorlab.definition.sweep import load_sweep
 
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -65,12 +63,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     sweep, base = load_sweep("seed-claims-search")
     t0 = time.perf_counter()
-    with tempfile.TemporaryDirectory() as tmp:
-        store = Path(args.store or Path(tmp) / "claims.sqlite")
-        run_sweep(sweep, base, store, workers=args.workers, progress=lambda m: None)
-        db = SweepStore(store)
-        recs = db.records()
-        db.close()
+    recs = sweep_records(sweep, base, args.store, args.workers)
     ok = [r for r in recs if r["status"] == "ok"]
     print(f"{len(recs)} cases ({len(recs) - len(ok)} failed), read in "
           f"{time.perf_counter() - t0:.1f} s\n")  # fmt: skip

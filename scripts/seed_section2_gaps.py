@@ -21,9 +21,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-import tempfile
 import time
-from pathlib import Path
 
 SEED_DELTA_THETA_DEG = -2.2
 
@@ -37,11 +35,10 @@ def _key(r):
 def main(argv=None) -> int:
     """Run the sweep (or read its store) and print the tables."""
     from rotorlab.analyses.sweep import (
-        SweepStore,
         apply_parameters,
         expand_tied,
         parameter_specs,
-        run_sweep,
+        sweep_records,
     )
     from rotorlab.definition import load_rotor, rotor_from_dict
     from rotorlab.definition.sweep import load_sweep
@@ -52,12 +49,8 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     sweep, base = load_sweep("seed-section2-gaps")
     t0 = time.perf_counter()
-    with tempfile.TemporaryDirectory() as tmp:
-        store = Path(args.store or Path(tmp) / "gaps.sqlite")
-        run_sweep(sweep, base, store, workers=args.workers, progress=lambda m: None)
-        db = SweepStore(store)
-        recs = sorted((r for r in db.records() if r["status"] == "ok"), key=_key)
-        db.close()
+    recs = sorted((r for r in sweep_records(sweep, base, args.store, args.workers)
+                   if r["status"] == "ok"), key=_key)  # fmt: skip
     print(f"{len(recs)} cases, {time.perf_counter() - t0:.1f} s\n")
     ends = sorted({r["params"]["sma_actuators.sma1.end"] for r in recs})
     offs = sorted({r["params"]["sma_actuators.sma1.offset"] for r in recs}, reverse=True)

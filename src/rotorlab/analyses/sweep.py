@@ -516,6 +516,21 @@ def run_sweep(
     }
 
 
+def sweep_records(sweep: SweepDefinition, base_dir: Path, store: str | Path | None = None,
+                  workers: int | None = None) -> list[dict]:  # fmt: skip
+    """Compute the cases missing from ``store`` (a temporary one if None); return every record."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(store) if store else Path(tmp) / f"{sweep.name}.sqlite"
+        run_sweep(sweep, base_dir, path, workers=workers, progress=lambda m: None)
+        db = SweepStore(path)
+        try:
+            return db.records()
+        finally:
+            db.close()
+
+
 # --- feasibility and optimization ----------------------------------------------------------
 
 
