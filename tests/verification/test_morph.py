@@ -171,7 +171,8 @@ def test_heavy_tip_mass_erodes_hover_stability():
     assert math.isfinite(heavy)
 
 
-def test_rod_along_the_whole_cantilever_buckles_it_at_the_pole_directed_load():
+@pytest.mark.parametrize(("a", "b"), [(1e-6, L), (3.0, L), (0.0 + 1e-6, 6.0)])
+def test_a_rod_buckles_the_beam_between_its_anchors_at_the_pole_directed_load(a, b):
     """A straight rod pulls its anchors back into line: the buckling load is pi^2 EI / L^2.
 
     A rod on the axis (no couples) from the clamp to the tip of a non-rotating uniform
@@ -181,18 +182,20 @@ def test_rod_along_the_whole_cantilever_buckles_it_at_the_pole_directed_load():
     here ``c = L``, so ``kL = pi``).  A rod force fixed in direction would buckle it at a
     quarter of that (Euler's cantilever, ``kL = pi / 2``).  The stiffness is linear in
     ``P``, ``K(P) = K0 + P K1``; the critical ``P`` is the smallest positive root of
-    ``det(K0 + P K1) = 0``.
+    ``det(K0 + P K1) = 0``.  A rod between interior stations ``a < b`` loads only the beam
+    between them, whose ends the rod's pull keeps in line: ``pi^2 EI / (b - a)^2``
+    (checked independently with a separate Hermite finite-element model, 240 elements).
     """
     from scipy.linalg import eigvals
 
     from rotorlab.analyses.modes import linear_matrices
 
     def stiffness(force):
-        beam = _beam(1e-6, 1e-6, L, force=force, offset=0.0)
+        beam = _beam(1e-6, a, b, force=force, offset=0.0)
         flap = beam.slices["flap"]
         return linear_matrices(beam, None, 0.0, 1e-6)[2][flap, flap]
 
     k0, k1 = stiffness(1e-9), (stiffness(1.0e4) - stiffness(1e-9)) / 1.0e4
     lam = eigvals(k0, -k1)
     p_cr = min(x.real for x in lam if abs(x.imag) < 1e-6 * abs(x) and x.real > 0)
-    assert p_cr == pytest.approx(math.pi**2 * EI / L**2, rel=5e-3)
+    assert p_cr == pytest.approx(math.pi**2 * EI / (b - a) ** 2, rel=5e-3)
