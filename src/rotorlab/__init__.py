@@ -12,4 +12,8 @@ try:
 except PackageNotFoundError:  # running from a source tree that was never installed
     __version__ = "0.0.0+unknown"
 
-__all__ = ["__version__"]
+#: Version of the physics: bump it whenever a change can change a computed result, so that
+#: stored results (sweep stores) made by another model are not reused as this one's.
+MODEL_VERSION = "1"
+
+__all__ = ["MODEL_VERSION", "__version__"]

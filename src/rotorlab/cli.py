@@ -278,7 +278,12 @@ def _build_parser() -> argparse.ArgumentParser:
         "seed-claims-search): every case (grid or Latin hypercube of rotor-file fields "
         "and flight fields) on a Dask cluster, each finished case written at once to an "
         "SQLite store. Re-running the same command computes only the missing cases; a "
-        "failed case is stored with its error. Without --scheduler a local cluster of one "
+        "failed case is stored with its error. Cases are keyed on their parameter values "
+        "and on everything in the definition that determines their results (rotor "
+        "contents, flights, target, harmonics, analyses, metrics...; not the limits, which "
+        "are judged on the stored metrics): a store made for another definition is refused "
+        "unless --reuse. One run per store at a time (a lock file STORE.lock; --wait). "
+        "Without --scheduler a local cluster of one "
         "worker process per core is started; with it, your cluster is used as it is. A "
         "sweep with the seed_claims analysis ranks its cases by how many of the seed's "
         "forward-flight claims they reproduce (docs/study.md).",
@@ -297,51 +302,103 @@ def _build_parser() -> argparse.ArgumentParser:
         help="then maximize the morphing (COBYLA, N evaluations) within the damping margin "
         "and the 4/rev bound, over the sweep's range parameters",
     )
+    p.add_argument(
+        "--reuse",
+        action="store_true",
+        help="run against a store made for another sweep definition: its cases are kept "
+        "(and never reported for this one), this definition's are computed beside them",
+    )
+    p.add_argument(
+        "--wait",
+        action="store_true",
+        help="if another rotorlab sweep is running on the store, wait for it to finish "
+        "(default: exit 2 at once)",
+    )
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.set_defaults(func=_cmd_sweep)
     return parser
 
 
 def _cmd_sweep(args) -> int:
-    from .analyses.sweep import SweepStore, best_designs, optimize, run_sweep
+    from .analyses.sweep import SweepError
+
+    try:
+        return _sweep(args)
+    except SweepError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
+def _sweep_line(i: int, r: dict) -> str:
+    """One best design, with only the metrics the case has."""
+    m = r["metrics"]
+    if "claims_misfit" in m:
+        return (f"  best {i}: {r['params']}  {m['claims_agreeing']} of {m['claims_measured']} "
+                f"seed claims agree, joint misfit {m['claims_misfit']:.2f}")  # fmt: skip
+    shown = [("delta_theta_deg", "Delta theta {:.3f} deg"),
+             ("least_damping_per_s", "least damping {:.3f} 1/s"),
+             ("hover_least_damping_per_s", "hover least damping {:.3f} 1/s"),
+             ("vertical_4rev_N", "4/rev vertical {:.1f} N")]  # fmt: skip
+    parts = [fmt.format(m[k]) for k, fmt in shown if isinstance(m.get(k), int | float)]
+    return f"  best {i}: {r['params']}  " + ", ".join(parts)
+
+
+def _sweep(args) -> int:
+    from .analyses.sweep import (
+        SweepError,
+        SweepStore,
+        best_designs,
+        check_optimizable,
+        connect,
+        definition_key,
+        optimize,
+        run_sweep,
+        store_lock,
+    )
     from .definition.sweep import load_sweep
 
     sweep, base = load_sweep(args.sweep)
     if args.workers is not None and args.workers < 1:
-        raise SystemExit(f"error: --workers must be >= 1, got {args.workers}")
+        raise SweepError(f"--workers: got {args.workers}, must be >= 1")
+    if args.optimize is not None:
+        check_optimizable(sweep, args.optimize)  # before any case is computed
     store = Path(args.store or f"{sweep.name}.sqlite")
-    summary = run_sweep(sweep, base, store, scheduler=args.scheduler, workers=args.workers)
-    db = SweepStore(store)
-    records = db.records()
-    db.close()
-    best = best_designs(sweep, records)
-    summary["best"] = [{"params": r["params"], "metrics": r["metrics"]} for r in best]
-    if args.optimize:
-        from distributed import Client, LocalCluster
-
-        if args.scheduler:
-            client = Client(args.scheduler)
-        else:
-            client = Client(LocalCluster(n_workers=1, threads_per_worker=1,
-                                         dashboard_address=None))  # fmt: skip
-        try:
-            opt = optimize(sweep, base, client, max_evaluations=args.optimize, store=store)
-        finally:
-            client.close()
-        summary["optimum"] = {k: opt[k] for k in ("params", "metrics", "feasible", "evaluations")}
-    if args.plot:
-        from .results.sweep_plots import feasibility_maps, write_table
-
-        out = Path(args.plot)
-        out.mkdir(parents=True, exist_ok=True)
-        db = SweepStore(store)
+    with store_lock(store, wait=args.wait):  # the whole command: sweep, optimum, tables
+        summary = run_sweep(sweep, base, store, scheduler=args.scheduler, workers=args.workers,
+                            reuse=args.reuse, lock=False)  # fmt: skip
+        definition = definition_key(sweep, base)
+        db = SweepStore(store, definition)
         records = db.records()
         db.close()
-        paths = feasibility_maps(sweep, records, out)
-        paths.append(write_table(records, out / "cases.csv", sweep))
-        paths.append(write_table(best_designs(sweep, records), out / "best.csv", sweep))
-        for path in paths:
-            print(f"wrote {path}", file=sys.stderr)
+        best = best_designs(sweep, records)
+        summary["best"] = [{"params": r["params"], "metrics": r["metrics"]} for r in best]
+        if args.optimize:
+            from distributed import Client, LocalCluster
+
+            if args.scheduler:
+                client = connect(args.scheduler)
+            else:
+                client = Client(LocalCluster(n_workers=1, threads_per_worker=1,
+                                             dashboard_address=None))  # fmt: skip
+            try:
+                opt = optimize(sweep, base, client, max_evaluations=args.optimize, store=store)
+            finally:
+                client.close()
+            summary["optimum"] = {k: opt[k] for k in ("params", "metrics", "feasible",
+                                                      "evaluations")}  # fmt: skip
+        if args.plot:
+            from .results.sweep_plots import feasibility_maps, write_table
+
+            out = Path(args.plot)
+            out.mkdir(parents=True, exist_ok=True)
+            db = SweepStore(store, definition)
+            records = db.records()
+            db.close()
+            paths = feasibility_maps(sweep, records, out)
+            paths.append(write_table(records, out / "cases.csv", sweep))
+            paths.append(write_table(best_designs(sweep, records), out / "best.csv", sweep))
+            for path in paths:
+                print(f"wrote {path}", file=sys.stderr)
     if args.json:
         print(json.dumps(summary, indent=2))
     else:
@@ -349,15 +406,7 @@ def _cmd_sweep(args) -> int:
               f"computed now, {summary['already']} found, {summary['failed']} failed), "
               f"{summary['wall_time_s']:.1f} s")  # fmt: skip
         for i, r in enumerate(best, 1):
-            m = r["metrics"]
-            if "claims_misfit" in m:
-                print(f"  best {i}: {r['params']}  {m['claims_agreeing']} of "
-                      f"{m['claims_measured']} seed claims agree, joint misfit "
-                      f"{m['claims_misfit']:.2f}")  # fmt: skip
-                continue
-            print(f"  best {i}: {r['params']}  Delta theta {m.get('delta_theta_deg', float('nan')):.3f}"
-                  f" deg, least damping {m.get('least_damping_per_s', float('nan')):.3f} 1/s, "
-                  f"4/rev vertical {m.get('vertical_4rev_N', float('nan')):.1f} N")  # fmt: skip
+            print(_sweep_line(i, r))
         if not best:
             print("  no feasible design within the limits")
         if "optimum" in summary:

@@ -17,7 +17,9 @@ from rotorlab.analyses.sweep import (
     SweepStore,
     apply_parameters,
     case_id,
+    definition_key,
     expand_cases,
+    expand_tied,
     run_sweep,
 )
 from rotorlab.definition.sweep import load_sweep
@@ -49,8 +51,10 @@ def uninterrupted(tmp_path_factory):
 
 
 def test_twelve_cases_complete_exactly_once(uninterrupted):
-    sweep, _ = load_sweep(SWEEP)
-    assert set(uninterrupted) == {case_id(c) for c in expand_cases(sweep)}
+    sweep, base = load_sweep(SWEEP)
+    digest = definition_key(sweep, base)[1]
+    assert set(uninterrupted) == {case_id(expand_tied(sweep, c), digest)
+                                  for c in expand_cases(sweep)}  # fmt: skip
     assert all(status == "ok" for status, _ in uninterrupted.values())
 
 
