@@ -362,6 +362,8 @@ def _sweep(args) -> int:
         raise SweepError(f"--workers: got {args.workers}, must be >= 1")
     if args.optimize is not None:
         check_optimizable(sweep, args.optimize)  # before any case is computed
+    if args.plot and Path(args.plot).exists() and not Path(args.plot).is_dir():
+        raise SweepError(f"--plot {args.plot}: is a file, must be a folder (or a new name)")
     store = Path(args.store or f"{sweep.name}.sqlite")
     with store_lock(store, wait=args.wait):  # the whole command: sweep, optimum, tables
         summary = run_sweep(sweep, base, store, scheduler=args.scheduler, workers=args.workers,

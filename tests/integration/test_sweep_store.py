@@ -369,3 +369,21 @@ def test_optimize_is_validated_before_the_sweep(tmp_path, capsys, old, new, n, m
     store = tmp_path / "o.sqlite"
     _fails(capsys, ["sweep", str(path), "-o", str(store), "--optimize", n], message)
     assert not store.exists()  # nothing computed
+
+
+def test_someone_elses_sqlite_file_is_left_alone(done, tmp_path, capsys):
+    store = tmp_path / "other.sqlite"
+    db = sqlite3.connect(store)
+    db.execute("CREATE TABLE photos (name TEXT)")
+    db.commit()
+    db.close()
+    before = store.read_bytes()
+    _fails(capsys, ["sweep", str(done[1]), "-o", str(store)], "not a sweep store", "photos")
+    assert store.read_bytes() == before
+
+
+def test_plot_to_a_file_is_refused_first(done, tmp_path, capsys):
+    (tmp_path / "f").write_text("")
+    _fails(capsys, ["sweep", str(done[1]), "-o", str(tmp_path / "p.sqlite"), "--plot",
+                    str(tmp_path / "f")], "--plot", "must be a folder")  # fmt: skip
+    assert not (tmp_path / "p.sqlite").exists()

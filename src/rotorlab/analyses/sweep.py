@@ -499,6 +499,11 @@ class SweepStore:
             if self.path.is_dir():
                 raise sqlite3.OperationalError("unable to open database file")
             self._db = sqlite3.connect(self.path, timeout=30)
+            tables = {r[0] for r in self._db.execute(
+                "SELECT name FROM sqlite_master WHERE type='table'")}  # fmt: skip
+            if tables and "cases" not in tables:  # someone else's database: leave it alone
+                raise SweepError(f"sweep store {self.path}: an SQLite file but not a sweep store "
+                                 f"(tables {sorted(tables)}, no 'cases'): give another -o")  # fmt: skip
             self._db.execute("PRAGMA journal_mode=WAL")
             self._db.execute(
                 "CREATE TABLE IF NOT EXISTS cases (case_id TEXT PRIMARY KEY, sweep TEXT, "
@@ -506,6 +511,10 @@ class SweepStore:
                 "definition_hash TEXT)"
             )
             self._db.commit()
+            missing = {"case_id", "params", "status", "metrics", "error"} - self._columns()
+            if missing:
+                raise SweepError(f"sweep store {self.path}: its 'cases' table lacks the columns "
+                                 f"{sorted(missing)}: not a sweep store, give another -o")  # fmt: skip
             if definition is not None:
                 self._bind(*definition, reuse)
         except (sqlite3.Error, OSError) as exc:
@@ -578,7 +587,7 @@ class SweepStore:
         return good, damaged
 
     def done(self) -> set[str]:
-        """Return the identifiers of the readable stored cases (ok or failed) of the store's definition."""
+        """Return the identifiers of the readable cases (ok or failed) of this definition."""
         return {r["case_id"] for r in self._rows(self.definition_hash)[0]}
 
     def put(self, sweep_name: str, params: dict, record: dict, replace: bool = False) -> bool:
