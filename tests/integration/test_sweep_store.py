@@ -141,6 +141,9 @@ def test_edited_definition_is_refused_then_computed_beside_with_reuse(done, clie
     new = _metrics(store, sweep, base)
     assert new.keys() == old.keys() and new != old  # the new definition's own results
     assert len(_rows(store)) == 4  # the old cases are kept
+    unbound = SweepStore(store)  # reads the definition the store was last run for
+    assert len(unbound.records()) == 2 and unbound.definition_hash == definition_key(sweep, base)[1]
+    unbound.close()
     # and the old definition finds its cases again, computing nothing
     again = run_sweep(old_sweep, base, store, client=client, reuse=True, **QUIET)
     assert again["computed"] == 0 and _metrics(store, old_sweep, base) == old

@@ -480,6 +480,8 @@ class SweepStore:
         ``definition_key``'s record and hash as ``(record, hash)``: bind the store to it
         (a new store records it; a store made for another definition raises
         ``SweepError`` unless ``reuse``, which keeps its cases and records this one).
+        Without it, the store reads (and writes) the cases of the definition it was last
+        run for (every case, in a store older than the ``meta`` table).
     warn : callable, optional
         Called with a message for each damaged row skipped (default: stderr).
 
@@ -517,6 +519,10 @@ class SweepStore:
                                  f"{sorted(missing)}: not a sweep store, give another -o")  # fmt: skip
             if definition is not None:
                 self._bind(*definition, reuse)
+            elif "meta" in tables:  # unbound: the definition the store was last run for
+                row = self._db.execute(
+                    "SELECT value FROM meta WHERE key = 'definition_hash'").fetchone()  # fmt: skip
+                self.definition_hash = row[0] if row else None
         except (sqlite3.Error, OSError) as exc:
             self.close()
             raise _store_error(self.path, exc) from None
@@ -611,7 +617,7 @@ class SweepStore:
         return cur.rowcount == 1
 
     def records(self) -> list[dict]:
-        """Return the readable cases of the store's definition (all, if unbound).
+        """Return the readable cases of the store's definition (class docstring).
 
         Each is ``case_id, params, status, metrics, error``; a damaged row is skipped
         with a warning.
