@@ -330,7 +330,7 @@ def _cmd_sweep(args) -> int:
 
 
 def _sweep_line(i: int, r: dict) -> str:
-    """One best design, with only the metrics the case has."""
+    """Return the line of the ``i``-th best design, with only the metrics the case has."""
     m = r["metrics"]
     if "claims_misfit" in m:
         return (f"  best {i}: {r['params']}  {m['claims_agreeing']} of {m['claims_measured']} "
@@ -344,6 +344,7 @@ def _sweep_line(i: int, r: dict) -> str:
 
 
 def _sweep(args) -> int:
+    """Run ``rotorlab sweep`` (``_cmd_sweep`` turns a ``SweepError`` into exit 2)."""
     from .analyses.sweep import (
         SweepError,
         SweepStore,

@@ -444,7 +444,7 @@ def _run_case(sweep_json, base_dir, params):
 def _store_error(path, exc: BaseException) -> SweepError:
     """Translate an SQLite or file error on the store into what to do about it."""
     msg = str(exc)
-    if "full" in msg:
+    if "full" in msg or "No space left" in msg:
         what = ("the disk is full (the cases stored so far are kept: free space and run "
                 "the same command again to resume)")  # fmt: skip
     elif "readonly" in msg or "read-only" in msg or isinstance(exc, PermissionError):
@@ -476,8 +476,8 @@ class SweepStore:
     ----------
     path : str or Path
         The file (created if missing).
-    definition : dict, optional
-        ``definition_key``'s record and hash as ``(record, hash)``: bind the store to it
+    definition : (dict, str), optional
+        ``definition_key``'s record and hash: bind the store to it
         (a new store records it; a store made for another definition raises
         ``SweepError`` unless ``reuse``, which keeps its cases and records this one).
         Without it, the store reads (and writes) the cases of the definition it was last
