@@ -60,6 +60,7 @@ def _build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("rotor", help="rotor file path or bundled rotor name")
     p.set_defaults(func=_cmd_validate)
+    _add_allow_outside(p)
 
     p = sub.add_parser(
         "describe",
@@ -71,6 +72,7 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("rotor", help="rotor file path or bundled rotor name")
     p.add_argument("--json", action="store_true", help="print JSON (SI units, names carry units)")
     p.set_defaults(func=_cmd_describe)
+    _add_allow_outside(p)
 
     p = sub.add_parser(
         "modes",
@@ -96,6 +98,7 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("--n-modes", type=int, default=10, help="how many modes to list (default 10)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=_cmd_modes)
+    _add_allow_outside(p)
 
     p = sub.add_parser(
         "fanplot",
@@ -113,6 +116,7 @@ def _build_parser() -> argparse.ArgumentParser:
     _add_structure_options(p)
     p.add_argument("--json", metavar="FILE", help="also write the tracked frequencies as JSON")
     p.set_defaults(func=_cmd_fanplot)
+    _add_allow_outside(p)
 
     p = sub.add_parser(
         "trim",
@@ -157,6 +161,7 @@ def _build_parser() -> argparse.ArgumentParser:
         help="write the controls, tip-deflection and N/rev hub-load figures",
     )
     p.set_defaults(func=_cmd_trim)
+    _add_allow_outside(p)
 
     p = sub.add_parser(
         "stability",
@@ -198,6 +203,7 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--plot", metavar="FILE", help="damping vs advance ratio and root locus (PNG)")
     p.set_defaults(func=_cmd_stability)
+    _add_allow_outside(p)
 
     p = sub.add_parser(
         "morph",
@@ -243,6 +249,7 @@ def _build_parser() -> argparse.ArgumentParser:
         "--plot", metavar="DIR", help="write morph.png (flap displacement along the span)"
     )
     p.set_defaults(func=_cmd_morph)
+    _add_allow_outside(p)
 
     p = sub.add_parser(
         "study",
@@ -269,6 +276,7 @@ def _build_parser() -> argparse.ArgumentParser:
         help="rebuild the CSV, figures and report from DIR/results.json without running",
     )
     p.set_defaults(func=_cmd_study)
+    _add_allow_outside(p)
 
     p = sub.add_parser(
         "sweep",
@@ -299,14 +307,25 @@ def _build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.set_defaults(func=_cmd_sweep)
+    _add_allow_outside(p)
     return parser
+
+
+def _add_allow_outside(p):
+    """Add ``--allow-outside-paths`` (paths inside files may leave their file's folder)."""
+    p.add_argument(
+        "--allow-outside-paths",
+        action="store_true",
+        help="let paths inside files (extends, C81 path, a study's rotors, a sweep's rotor) "
+        "be absolute or leave the referring file's folder",
+    )
 
 
 def _cmd_sweep(args) -> int:
     from .analyses.sweep import SweepStore, best_designs, optimize, run_sweep
     from .definition.sweep import load_sweep
 
-    sweep, base = load_sweep(args.sweep)
+    sweep, base = load_sweep(args.sweep, allow_outside=args.allow_outside_paths)
     if args.workers is not None and args.workers < 1:
         raise SystemExit(f"error: --workers must be >= 1, got {args.workers}")
     store = Path(args.store or f"{sweep.name}.sqlite")
@@ -372,7 +391,7 @@ def _cmd_study(args) -> int:
     from .definition.study import load_study
     from .results.study_report import write_outputs
 
-    study, base = load_study(args.study)
+    study, base = load_study(args.study, allow_outside=args.allow_outside_paths)
     out = Path(args.output or f"study-{study.name}")
     if args.report_only:
         path = out / "results.json"
@@ -523,7 +542,7 @@ def _cmd_modes(args) -> int:
     from .definition import load_rotor
     from .results.text import format_modes
 
-    rotor = load_rotor(args.rotor)
+    rotor = load_rotor(args.rotor, allow_outside=args.allow_outside_paths)
     omega = args.omega
     if args.omega_fraction is not None:
         omega = args.omega_fraction * rotor.rotor.rotor_speed
@@ -550,7 +569,7 @@ def _cmd_fanplot(args) -> int:
 
     if not (0 < args.max_fraction <= 3 and args.points >= 2):
         raise SystemExit("error: --max-fraction must be in (0, 3] and --points >= 2")
-    rotor = load_rotor(args.rotor)
+    rotor = load_rotor(args.rotor, allow_outside=args.allow_outside_paths)
 
     def progress(i, n):
         print(
@@ -588,7 +607,7 @@ def _cmd_validate(args) -> int:
     from .analyses.describe import describe_rotor
     from .definition import load_rotor
 
-    rotor = load_rotor(args.rotor)
+    rotor = load_rotor(args.rotor, allow_outside=args.allow_outside_paths)
     d = describe_rotor(rotor)
     print(
         f"ok: {rotor.name}: {d.number_of_blades} blades, R = {d.radius_m:.3f} m, "
@@ -604,7 +623,7 @@ def _cmd_describe(args) -> int:
     from .definition import load_rotor
     from .results.text import format_description
 
-    d = describe_rotor(load_rotor(args.rotor))
+    d = describe_rotor(load_rotor(args.rotor, allow_outside=args.allow_outside_paths))
     print(json.dumps(d.to_dict(), indent=2) if args.json else format_description(d))
     return 0
 
@@ -616,7 +635,7 @@ def _cmd_trim(args) -> int:
     from .results.plots import trim_plots
     from .results.text import format_free_wake, format_trim
 
-    rotor = load_rotor(args.rotor)
+    rotor = load_rotor(args.rotor, allow_outside=args.allow_outside_paths)
     flight = flight_condition(args.mu, args.shaft_deg)
     if args.trim == "wind-tunnel":
         if args.thrust is None or not args.thrust > 0:
@@ -677,7 +696,7 @@ def _cmd_stability(args) -> int:
     from .results.plots import stability_plot
     from .results.text import format_stability
 
-    rotor = load_rotor(args.rotor)
+    rotor = load_rotor(args.rotor, allow_outside=args.allow_outside_paths)
     dynamic = None
     if args.inflow_dynamics == "pitt-peters":
         if args.method != "mbc":
@@ -734,7 +753,7 @@ def _cmd_morph(args) -> int:
     from .results.plots import morph_plot
     from .results.text import format_morph
 
-    rotor = load_rotor(args.rotor)
+    rotor = load_rotor(args.rotor, allow_outside=args.allow_outside_paths)
     raw = rotor.model_dump(mode="python", exclude_none=True)
     if args.mrf_factor is not None:
         if not raw["mrf_zones"]:

@@ -60,61 +60,115 @@ class C81Table:
     moment: C81Block
 
 
+class C81Error(ValueError):
+    """A C81 file is malformed; the message names the file, line and column."""
+
+
+MAX_BYTES = 10 << 20
+
+
 def _fields(line: str) -> list[str]:
     return [line[k : k + 7] for k in range(0, len(line.rstrip("\n")), 7)]
 
 
-def read_c81(path: str | Path) -> C81Table:
-    """Read a C81 file.
+def read_c81(path: str | Path, max_bytes: int = MAX_BYTES) -> C81Table:
+    """Read a C81 file, checking every count, number and grid.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    max_bytes : int
+        Refuse larger files (a C81 table of 99 x 99 points is well under 1 MiB).
 
     Raises
     ------
-    ValueError
-        Naming the file and line when the table is malformed.
+    C81Error
+        A ``ValueError`` naming the file, line and column of the problem: the header
+        counts, a field that is not a finite number, angles or Mach numbers that do
+        not increase, a table cut short, or text after the last table.
     """
     path = Path(path)
-    lines = path.read_text(encoding="utf-8", errors="replace").splitlines()
-    if not lines:
-        raise ValueError(f"{path}: empty C81 file")
-    head = lines[0]
     try:
-        counts = [int(head[30 + 2 * k : 32 + 2 * k]) for k in range(6)]
-    except ValueError:
-        raise ValueError(
-            f"{path}:1: header must hold the name (30 columns) and six 2-digit counts"
-        ) from None
+        size = path.stat().st_size
+        if size > max_bytes:
+            raise C81Error(f"{path}: {size} bytes; the limit is {max_bytes} bytes")
+        lines = path.read_text(encoding="utf-8", errors="replace").splitlines()
+    except OSError as exc:
+        raise C81Error(f"{path}: cannot read: {exc}") from None
+    if not any(line.strip() for line in lines):
+        raise C81Error(f"{path}: empty C81 file")
+    head = lines[0]
+    counts = []
+    for k in range(6):
+        text = head[30 + 2 * k : 32 + 2 * k]
+        if not text.strip().isdigit():
+            raise C81Error(
+                f"{path}:1:{31 + 2 * k}: header count {k + 1} of 6 is {text!r}; the header "
+                "holds the name (columns 1-30) and six 2-digit counts ML NL MD ND MM NM"
+            )
+        counts.append(int(text))
     pos = 1
 
-    def read_row(n_values: int, first_blank: bool):
+    def number(text: str, line_no: int, col: int) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            value = float("nan")
+        if not np.isfinite(value):
+            raise C81Error(f"{path}:{line_no}:{col}: {text.strip()!r} is not a finite number")
+        return value
+
+    def read_row(n_values: int, first_blank: bool, what: str):
         nonlocal pos
         values = []
         lead = None
         first = True
         while len(values) < n_values:
             if pos >= len(lines):
-                raise ValueError(f"{path}: unexpected end of file")
+                raise C81Error(f"{path}:{pos + 1}: file ends inside {what} "
+                               f"({len(values)} of {n_values} values read)")  # fmt: skip
+            line_no = pos + 1
             f = _fields(lines[pos])
             pos += 1
             if first:
-                lead = None if first_blank else float(f[0])
+                lead = None if first_blank else number(f[0] if f else "", line_no, 1)
                 first = False
-            values += [float(x) for x in f[1:] if x.strip()]
-        return lead, values[:n_values]
+            for i, x in enumerate(f[1:], start=1):
+                if x.strip():
+                    values.append(number(x, line_no, 7 * i + 1))
+        if len(values) > n_values:
+            raise C81Error(f"{path}:{pos}: {what} has {len(values)} values; the header says "
+                           f"{n_values}")  # fmt: skip
+        return lead, values
 
     blocks = []
-    for k in range(3):
+    for k, table in enumerate(("lift", "drag", "moment")):
         n_mach, n_alpha = counts[2 * k], counts[2 * k + 1]
         if n_mach < 1 or n_alpha < 2:
-            raise ValueError(f"{path}:1: table {k + 1} needs at least 1 Mach number and 2 angles")
-        try:
-            _, mach = read_row(n_mach, first_blank=True)
-            rows = [read_row(n_mach, first_blank=False) for _ in range(n_alpha)]
-        except ValueError as exc:
-            raise ValueError(f"{path}:{pos}: {exc}") from None
-        alpha = np.radians([r[0] for r in rows])
-        if np.any(np.diff(alpha) <= 0):
-            raise ValueError(f"{path}: angles of attack of table {k + 1} must increase")
-        blocks.append(C81Block(alpha, np.array(mach), np.array([r[1] for r in rows])))
+            raise C81Error(f"{path}:1:{31 + 4 * k}: the {table} table has {n_mach} Mach numbers "
+                           f"and {n_alpha} angles; it needs at least 1 and 2")  # fmt: skip
+        mach_line = pos + 1
+        _, mach = read_row(n_mach, True, f"the {table} table's Mach row")
+        if np.any(np.diff(mach) <= 0):
+            raise C81Error(f"{path}:{mach_line}: the {table} table's Mach numbers must "
+                           f"increase, got {mach}")  # fmt: skip
+        rows, row_lines = [], []
+        for i in range(n_alpha):
+            row_lines.append(pos + 1)
+            rows.append(read_row(n_mach, False, f"the {table} table's angle row {i + 1}"))
+        alpha_deg = np.array([r[0] for r in rows])
+        bad = np.flatnonzero(np.diff(alpha_deg) <= 0)
+        if bad.size:
+            i = bad[0] + 1
+            raise C81Error(f"{path}:{row_lines[i]}:1: the {table} table's angles of attack "
+                           f"must increase: {alpha_deg[i]} after {alpha_deg[i - 1]}")  # fmt: skip
+        blocks.append(C81Block(np.radians(alpha_deg), np.array(mach),
+                               np.array([r[1] for r in rows])))  # fmt: skip
+    extra = [i for i in range(pos, len(lines)) if lines[i].strip()]
+    if extra:
+        raise C81Error(f"{path}:{extra[0] + 1}: text after the moment table (the header's "
+                       "counts may be too small)")  # fmt: skip
     return C81Table(head[:30].strip(), *blocks)
 
 

@@ -9,6 +9,18 @@ so a variant changes one mass without restating the others; any other value repl
 the inherited one.  Loading is all-or-nothing: either a validated
 :class:`RotorDefinition` or a :class:`~rotorlab.errors.DefinitionError` listing every
 problem.
+
+Limits (checked before parsing where possible, each a :class:`DefinitionError` naming the
+file, the value and the limit): a rotor, study or sweep file at most ``MAX_FILE_BYTES``,
+a C81 file at most ``MAX_C81_BYTES``; brackets nested at most ``MAX_NESTING`` deep; a
+dotted key of at most ``MAX_KEY_PARTS`` parts; at most ``MAX_STATIONS`` blade stations,
+``MAX_POINT_MASSES`` point masses, ``MAX_DEVICES`` MRF zones and as many SMA actuators;
+an ``extends`` chain at most ``MAX_EXTENDS_DEPTH`` deep.
+
+Paths inside a file (``extends``, a C81 ``path``, a study's ``rotors``, a sweep's
+``rotor``) resolve relative to that file's folder and must stay in it or below it
+(bundled rotor names are always allowed); ``allow_outside=True`` lifts that.  A path
+given by the caller (the command line) is explicit and may be anywhere.
 """
 
 from __future__ import annotations
@@ -31,7 +43,20 @@ from .rotor import RotorDefinition
 
 _NAMED_LISTS = ("point_masses", "mrf_zones", "sma_actuators")
 _UNION_TAGS = {"analytic", "c81", "cantilever", "hinge"}
-_MAX_EXTENDS_DEPTH = 8
+MAX_EXTENDS_DEPTH = 8
+MAX_FILE_BYTES = 1 << 20
+MAX_C81_BYTES = 10 << 20
+MAX_NESTING = 16
+MAX_KEY_PARTS = 16
+MAX_STATIONS = 500
+MAX_POINT_MASSES = 50
+MAX_DEVICES = 20
+_COUNT_LIMITS = {
+    "blade.stations": MAX_STATIONS,
+    "point_masses": MAX_POINT_MASSES,
+    "mrf_zones": MAX_DEVICES,
+    "sma_actuators": MAX_DEVICES,
+}
 
 
 def bundled_rotor_names() -> list[str]:
@@ -40,36 +65,95 @@ def bundled_rotor_names() -> list[str]:
     return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".toml"))
 
 
-def resolve_rotor_path(name_or_path: str | Path, relative_to: Path | None = None) -> Path:
-    """Path of a bundled rotor name or of a rotor file.
+def resolve_rotor_path(
+    name_or_path: str | Path,
+    relative_to: Path | None = None,
+    allow_outside: bool = False,
+    field: str = "",
+    source: str | None = None,
+) -> Path:
+    """Return the path of a bundled rotor name or of a rotor file.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        Bundled name or file path.
+    relative_to : Path, optional
+        Folder of the file that names it: the path resolves there and, unless
+        ``allow_outside``, must stay in it or below it.  ``None``: the caller's own
+        (command-line) path, looked up anywhere.
+    allow_outside : bool
+        Accept absolute paths and paths leaving ``relative_to``.
+    field, source : str
+        The referring field and file, for the error message.
 
     Raises
     ------
     DefinitionError
-        When it is neither an existing file nor a bundled name.
+        When it is neither an existing file nor a bundled name, or leaves the folder.
     """
     text = str(name_or_path)
-    candidate = Path(text)
-    if relative_to is not None and not candidate.is_absolute():
-        candidate = relative_to / candidate
+    where = source or (str(relative_to) if relative_to is not None else "<command line>")
+    if text in bundled_rotor_names() and not (
+        relative_to is not None and (relative_to / text).is_file()
+    ):
+        return Path(str(resources.files("rotorlab.data") / "rotors" / f"{text}.toml"))
+    if relative_to is None:
+        candidate = Path(text)
+    else:
+        candidate = inside_folder(text, relative_to, allow_outside, field, where, "rotor file")
     if candidate.is_file():
         return candidate
-    if text in bundled_rotor_names():
-        return Path(str(resources.files("rotorlab.data") / "rotors" / f"{text}.toml"))
+    looked = f" (looked in {relative_to})" if relative_to is not None else ""
     raise DefinitionError(
         [
             Problem(
-                "",
+                field,
                 text,
-                f"no such rotor file, and not a bundled rotor name "
+                f"no such rotor file{looked}, and not a bundled rotor name "
                 f"(bundled: {', '.join(bundled_rotor_names())})",
-                source=str(relative_to or "<command line>"),
+                source=where,
             )
         ]
     )
 
 
-def load_rotor(name_or_path: str | Path, relative_to: Path | None = None) -> RotorDefinition:
+def inside_folder(
+    text: str, folder: Path, allow_outside: bool, field: str, source: str, what: str
+) -> Path:
+    """Resolve ``text`` in ``folder``; refuse it when it leaves the folder.
+
+    Raises
+    ------
+    DefinitionError
+        Naming ``field`` of ``source``, the path and the rule, unless ``allow_outside``.
+    """
+    candidate = Path(text)
+    candidate = candidate if candidate.is_absolute() else folder / candidate
+    if allow_outside:
+        return candidate
+    try:
+        # Resolved (symlinks followed), so a link or '..' cannot leave the folder.
+        candidate.resolve().relative_to(folder.resolve())
+    except (ValueError, OSError):
+        raise DefinitionError(
+            [
+                Problem(
+                    field,
+                    text,
+                    f"a {what} named inside a file must be in that file's folder "
+                    f"({folder}) or below it (or a bundled name); "
+                    "--allow-outside-paths (allow_outside=True) lifts this",
+                    source,
+                )
+            ]
+        ) from None
+    return candidate
+
+
+def load_rotor(
+    name_or_path: str | Path, relative_to: Path | None = None, allow_outside: bool = False
+) -> RotorDefinition:
     """Load and validate a rotor by bundled name or file path.
 
     Parameters
@@ -77,39 +161,52 @@ def load_rotor(name_or_path: str | Path, relative_to: Path | None = None) -> Rot
     name_or_path : str or Path
         ``"bo105-smart"`` or ``"my_rotor.toml"``.
     relative_to : Path, optional
-        Folder a relative file path is looked up in first (a study's or sweep's own).
+        Folder of the study or sweep that names the rotor: a relative path resolves
+        there and must stay in it (unless ``allow_outside``).  ``None``: the caller's
+        own path, anywhere.
+    allow_outside : bool
+        Accept paths leaving their referring file's folder (``relative_to``,
+        ``extends``, C81 ``path``).
 
     Returns
     -------
     RotorDefinition
-        The validated definition (C81 paths made absolute, ``extends`` resolved).
+        The validated definition (C81 paths made absolute and read, ``extends``
+        resolved).
 
     Raises
     ------
     DefinitionError
         Listing every problem found; nothing is half-loaded.
     """
-    path = resolve_rotor_path(name_or_path, relative_to=relative_to)
-    raw = _read_merged(path, depth=0)
-    return rotor_from_dict(raw, source=str(path), base_dir=path.parent)
+    path = resolve_rotor_path(name_or_path, relative_to=relative_to, allow_outside=allow_outside)
+    raw = _read_merged(path, depth=0, allow_outside=allow_outside)
+    return rotor_from_dict(raw, source=str(path), base_dir=path.parent, allow_outside=allow_outside)
 
 
-def loads_rotor(text: str, source: str = "<string>", base_dir: Path | None = None):
+def loads_rotor(
+    text: str, source: str = "<string>", base_dir: Path | None = None, allow_outside=False
+):
     """Validate a rotor given as TOML text (same rules as :func:`load_rotor`)."""
     raw = _parse(text, source)
-    raw = _apply_extends(raw, base_dir or Path.cwd(), source, depth=0)
-    return rotor_from_dict(raw, source=source, base_dir=base_dir or Path.cwd())
+    raw = _apply_extends(raw, base_dir or Path.cwd(), source, 0, allow_outside)
+    return rotor_from_dict(
+        raw, source=source, base_dir=base_dir or Path.cwd(), allow_outside=allow_outside
+    )
 
 
-def rotor_from_dict(raw: dict, source: str = "<memory>", base_dir: Path | None = None):
+def rotor_from_dict(
+    raw: dict, source: str = "<memory>", base_dir: Path | None = None, allow_outside=False
+):
     """Validate an already-parsed definition (a plain dict, TOML types)."""
     if not isinstance(raw, dict):
         raise DefinitionError([Problem("", raw, "a rotor definition must be a table", source)])
+    _check_counts(raw, source)
     try:
         rotor = RotorDefinition.model_validate(raw)
     except ValidationError as exc:
         raise DefinitionError(_problems_from_validation(exc, source)) from None
-    return _resolve_c81_paths(rotor, base_dir or Path.cwd(), source)
+    return _resolve_c81_paths(rotor, base_dir or Path.cwd(), source, allow_outside)
 
 
 def dumps_rotor(rotor: RotorDefinition) -> str:
@@ -126,28 +223,90 @@ def save_rotor(rotor: RotorDefinition, path: str | Path) -> Path:
 
 
 # --- reading ---------------------------------------------------------------------------
-def _parse(text: str, source: str) -> dict:
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise DefinitionError([Problem("", _MISSING, f"not valid TOML: {exc}", source)]) from None
+# Brackets, quoted strings and comments (the string patterns keep their brackets and dots
+# out of the count); one match per token, so the scan is linear in the file size.
+_TOKENS = re.compile(
+    r'"""(?:[^"\\]|\\.|"(?!""))*"""|\'\'\'.*?\'\'\'|"(?:[^"\\\n]|\\.)*"|\'[^\'\n]*\''
+    r"|#[^\n]*|[\[\]{}.=,\n]",
+    re.S,
+)
 
 
-def _read(path: Path) -> dict:
+def check_structure(text: str, source: str) -> None:
+    """Refuse nesting and dotted keys beyond the limits before the TOML parser sees them.
+
+    Raises
+    ------
+    DefinitionError
+        Naming the file, the line, the value found and the limit.
+    """
+    depth = parts = 0
+    for m in _TOKENS.finditer(text):
+        tok = m.group()
+        if tok in "[{":
+            depth += 1
+            parts = 0
+            if depth > MAX_NESTING:
+                _structure_error(text, m.start(), source, f"brackets nested {depth} deep",
+                                 f"at most {MAX_NESTING}")  # fmt: skip
+        elif tok in "]}":
+            depth -= 1
+            parts = 0
+        elif tok == ".":
+            parts += 1
+            if parts + 1 > MAX_KEY_PARTS:
+                _structure_error(text, m.start(), source, f"a dotted key of {parts + 1}+ parts",
+                                 f"at most {MAX_KEY_PARTS} parts")  # fmt: skip
+        elif tok in "=,\n":
+            parts = 0
+
+
+def _structure_error(text, offset, source, found, limit):
+    line = text.count("\n", 0, offset) + 1
+    raise DefinitionError([Problem("", _MISSING, f"line {line}: {found}; the limit is {limit}",
+                                   source)])  # fmt: skip
+
+
+def read_toml(path: Path, what: str = "file", max_bytes: int = MAX_FILE_BYTES) -> dict:
+    """Read a TOML file within the size and structure limits (module docstring).
+
+    Raises
+    ------
+    DefinitionError
+        When it cannot be read, is too large, too deeply nested or not valid TOML.
+    """
     try:
+        size = path.stat().st_size
+        if size > max_bytes:
+            raise DefinitionError([Problem("", _MISSING, f"{what} is {size} bytes; the limit "
+                                           f"is {max_bytes} bytes", str(path))])  # fmt: skip
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise DefinitionError(
-            [Problem("", _MISSING, f"cannot read file: {exc}", str(path))]
+            [Problem("", _MISSING, f"cannot read {what}: {exc}", str(path))]
         ) from None
     return _parse(text, str(path))
 
 
-def _read_merged(path: Path, depth: int) -> dict:
-    return _apply_extends(_read(path), path.parent, str(path), depth)
+def _parse(text: str, source: str) -> dict:
+    if len(text.encode("utf-8", "surrogatepass")) > MAX_FILE_BYTES:
+        raise DefinitionError([Problem("", _MISSING, f"text is over the limit of "
+                                       f"{MAX_FILE_BYTES} bytes", source)])  # fmt: skip
+    check_structure(text, source)
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise DefinitionError([Problem("", _MISSING, f"not valid TOML: {exc}", source)]) from None
+    except RecursionError:  # the scan above should prevent it; never a traceback
+        raise DefinitionError([Problem("", _MISSING, "nested too deeply", source)]) from None
 
 
-def _apply_extends(raw: dict, base_dir: Path, source: str, depth: int) -> dict:
+def _read_merged(path: Path, depth: int, allow_outside: bool = False) -> dict:
+    return _apply_extends(read_toml(path, "rotor file"), path.parent, str(path), depth,
+                          allow_outside)  # fmt: skip
+
+
+def _apply_extends(raw: dict, base_dir: Path, source: str, depth: int, allow_outside=False):
     if "extends" not in raw:
         return raw
     parent = raw.pop("extends")
@@ -155,16 +314,35 @@ def _apply_extends(raw: dict, base_dir: Path, source: str, depth: int) -> dict:
         raise DefinitionError(
             [Problem("extends", parent, "must be a rotor name or file path", source)]
         )
-    if depth >= _MAX_EXTENDS_DEPTH:
+    if depth >= MAX_EXTENDS_DEPTH:
         raise DefinitionError(
             [
                 Problem(
-                    "extends", parent, f"chain deeper than {_MAX_EXTENDS_DEPTH} (a cycle?)", source
+                    "extends",
+                    parent,
+                    f"chain deeper than the limit of {MAX_EXTENDS_DEPTH} (a cycle?)",
+                    source,
                 )
             ]
         )
-    parent_path = resolve_rotor_path(parent, relative_to=base_dir)
-    return merge_definitions(_read_merged(parent_path, depth + 1), raw)
+    parent_path = resolve_rotor_path(
+        parent, relative_to=base_dir, allow_outside=allow_outside, field="extends", source=source
+    )
+    return merge_definitions(_read_merged(parent_path, depth + 1, allow_outside), raw)
+
+
+def _check_counts(raw: dict, source: str) -> None:
+    """Refuse more stations, point masses or devices than the limits (module docstring)."""
+    problems = []
+    for field, limit in _COUNT_LIMITS.items():
+        value = raw
+        for key in field.split("."):
+            value = value.get(key) if isinstance(value, dict) else None
+        if isinstance(value, list) and len(value) > limit:
+            problems.append(Problem(field, _MISSING, f"has {len(value)} entries; the limit is "
+                                    f"{limit}", source))  # fmt: skip
+    if problems:
+        raise DefinitionError(problems)
 
 
 def merge_definitions(base: dict, override: dict) -> dict:
@@ -194,17 +372,31 @@ def _named_tables(value: Any) -> bool:
     )
 
 
-def _resolve_c81_paths(rotor: RotorDefinition, base_dir: Path, source: str) -> RotorDefinition:
+def _resolve_c81_paths(
+    rotor: RotorDefinition, base_dir: Path, source: str, allow_outside: bool = False
+) -> RotorDefinition:
+    from ..aero.c81 import C81Error, read_c81
+
     airfoils = {}
     problems = []
     for name, foil in rotor.airfoils.items():
         if isinstance(foil, C81Airfoil):
-            p = Path(foil.path)
-            p = p if p.is_absolute() else (base_dir / p)
+            field = f"airfoils.{name}.path"
+            try:
+                p = inside_folder(foil.path, base_dir, allow_outside, field, source, "C81 file")
+            except DefinitionError as exc:
+                problems += exc.problems
+                continue
             if not p.is_file():
-                problems.append(
-                    Problem(f"airfoils.{name}.path", foil.path, "no such C81 file", source)
-                )
+                problems.append(Problem(field, foil.path, f"no such C81 file (looked in "
+                                        f"{base_dir})", source))  # fmt: skip
+                continue
+            try:
+                # Read now, so that a broken table fails validation, not a later trim.
+                read_c81(p, max_bytes=MAX_C81_BYTES)
+            except C81Error as exc:
+                problems.append(Problem(field, foil.path, f"bad C81 table: {exc}", source))
+                continue
             foil = foil.model_copy(update={"path": str(p.resolve())})
         airfoils[name] = foil
     if problems:

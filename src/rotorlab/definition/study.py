@@ -16,19 +16,18 @@ ours; a hover-morphing study's results and report carry the seed's section-2 val
 each bundled configuration beside ours (``rotorlab.results.seed_tables.SEED_SECTION2``).
 A user's own study leaves it out (default false) and gets neither.
 
-Rotors are bundled names or files relative to the study file.
+Rotors are bundled names or files relative to the study file, in its folder or below.
 """
 
 from __future__ import annotations
 
-import tomllib
 from importlib import resources
 from pathlib import Path
 from typing import Annotated, Literal
 
 from pydantic import Field, ValidationError, model_validator
 
-from ..errors import _MISSING, DefinitionError, Problem
+from ..errors import DefinitionError, Problem
 from .base import DefinitionModel, Name, Positive
 from .flight import FlightCondition, WindTunnelTrim
 
@@ -106,15 +105,21 @@ def bundled_study_names() -> list[str]:
     return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".toml"))
 
 
-def load_study(name_or_path: str | Path) -> tuple[StudyDefinition, Path]:
+def load_study(
+    name_or_path: str | Path, allow_outside: bool = False
+) -> tuple[StudyDefinition, Path]:
     """Load a study by bundled name or file; returns it and the folder rotors resolve in.
+
+    Every rotor is loaded too: a rotor entry is a bundled name or a file in the study's
+    folder or below it (``allow_outside=True`` lifts that), and two rotors may not share
+    a name (results are keyed by it).
 
     Raises
     ------
     DefinitionError
         Every problem found (field, value, what is allowed).
     """
-    from .loader import _problems_from_validation
+    from .loader import _problems_from_validation, load_rotor, read_toml, resolve_rotor_path
 
     text = str(name_or_path)
     path = Path(text)
@@ -125,13 +130,29 @@ def load_study(name_or_path: str | Path) -> tuple[StudyDefinition, Path]:
                          f"(bundled: {', '.join(bundled_study_names())})", "<command line>")]
             )  # fmt: skip
         path = Path(str(resources.files("rotorlab.data") / "studies" / f"{text}.toml"))
+    raw = read_toml(path, "study")
     try:
-        raw = tomllib.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
-        raise DefinitionError(
-            [Problem("", _MISSING, f"cannot read study: {exc}", str(path))]
-        ) from None
-    try:
-        return StudyDefinition.model_validate(raw), path.parent
+        study = StudyDefinition.model_validate(raw)
     except ValidationError as exc:
         raise DefinitionError(_problems_from_validation(exc, str(path))) from None
+    problems, seen = [], {}
+    for i, entry in enumerate(study.rotors):
+        try:
+            rotor_path = resolve_rotor_path(entry, path.parent, allow_outside, f"rotors[{i}]",
+                                            str(path))  # fmt: skip
+            rotor = load_rotor(rotor_path, allow_outside=allow_outside)
+        except DefinitionError as exc:
+            problems += exc.problems
+            continue
+        if rotor.name in seen:
+            j, other = seen[rotor.name]
+            problems.append(
+                Problem(f"rotors[{i}]", entry, f"rotor name {rotor.name!r} is also the name of "
+                        f"rotors[{j}] ({other!r}); two rotors of a study must have different "
+                        "names (results are keyed by name)", str(path))
+            )  # fmt: skip
+        else:
+            seen[rotor.name] = (i, entry)
+    if problems:
+        raise DefinitionError(problems)
+    return study, path.parent

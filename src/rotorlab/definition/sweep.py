@@ -26,13 +26,12 @@ the tip region's factor on top of the whole blade's).
 
 from __future__ import annotations
 
-import tomllib
 from pathlib import Path
 from typing import Annotated, Literal
 
 from pydantic import Field, ValidationError, model_validator
 
-from ..errors import _MISSING, DefinitionError, Problem
+from ..errors import DefinitionError, Problem
 from .base import DefinitionModel, Finite, Name, Positive
 from .flight import FlightCondition, WindTunnelTrim
 
@@ -183,8 +182,11 @@ class SweepDefinition(DefinitionModel):
         return self
 
 
-def load_sweep(path: str | Path) -> tuple[SweepDefinition, Path]:
+def load_sweep(path: str | Path, allow_outside: bool = False) -> tuple[SweepDefinition, Path]:
     """Load a sweep file, or a bundled sweep by name; returns it and its folder.
+
+    ``rotor`` and ``reference_rotor`` are bundled names or files in the sweep's folder or
+    below it (``allow_outside=True`` lifts that).
 
     Raises
     ------
@@ -193,7 +195,7 @@ def load_sweep(path: str | Path) -> tuple[SweepDefinition, Path]:
     """
     from importlib import resources
 
-    from .loader import _problems_from_validation
+    from .loader import _problems_from_validation, read_toml, resolve_rotor_path
 
     p = Path(str(path))
     if not p.is_file():
@@ -209,13 +211,19 @@ def load_sweep(path: str | Path) -> tuple[SweepDefinition, Path]:
                          f"(bundled: {', '.join(names)})", "<command line>")]
             )  # fmt: skip
         p = Path(str(bundled))
+    raw = read_toml(p, "sweep")
     try:
-        raw = tomllib.loads(p.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
-        raise DefinitionError(
-            [Problem("", _MISSING, f"cannot read sweep: {exc}", str(p))]
-        ) from None
-    try:
-        return SweepDefinition.model_validate(raw), p.parent
+        sweep = SweepDefinition.model_validate(raw)
     except ValidationError as exc:
         raise DefinitionError(_problems_from_validation(exc, str(p))) from None
+    problems = []
+    for field in ("rotor", "reference_rotor"):
+        entry = getattr(sweep, field)
+        if entry is not None:
+            try:
+                resolve_rotor_path(entry, p.parent, allow_outside, field, str(p))
+            except DefinitionError as exc:
+                problems += exc.problems
+    if problems:
+        raise DefinitionError(problems)
+    return sweep, p.parent
