@@ -9,9 +9,11 @@ from rotorlab.aero.c81 import C81Error, read_c81, write_c81
 from rotorlab.cli import main
 from rotorlab.definition import load_rotor, loads_rotor
 from rotorlab.definition.loader import (
+    MAX_KEY_LENGTH,
     MAX_KEY_PARTS,
     MAX_NESTING,
     MAX_POINT_MASSES,
+    MAX_PROBLEMS,
     MAX_STATIONS,
 )
 from rotorlab.definition.study import load_study
@@ -133,6 +135,22 @@ def test_long_dotted_key_is_refused_before_parsing(tmp_path):
     msg = _error(load_rotor, path)
     assert f"a dotted key of {MAX_KEY_PARTS + 1}+ parts" in msg
     assert f"at most {MAX_KEY_PARTS} parts" in msg
+
+
+def test_long_key_is_refused_and_not_echoed(tmp_path):
+    path = tmp_path / "key.toml"
+    path.write_text("a" * 1_000_000 + " = 1\n")
+    msg = _error(load_rotor, path)
+    assert "a key of 1000000 characters" in msg and f"the limit is {MAX_KEY_LENGTH}" in msg
+    assert len(msg) < 500
+
+
+def test_many_problems_are_capped(tmp_path):
+    path = tmp_path / "tables.toml"
+    path.write_text("".join(f"[t{i}]\n" for i in range(100_000)))
+    msg = _error(load_rotor, path)
+    assert f"more problems (the first {MAX_PROBLEMS} are listed)" in msg
+    assert msg.count("\n") == MAX_PROBLEMS + 1
 
 
 @pytest.mark.parametrize("kind", ["rotor", "study", "sweep"])

@@ -13,9 +13,11 @@ problem.
 Limits (checked before parsing where possible, each a :class:`DefinitionError` naming the
 file, the value and the limit): a rotor, study or sweep file at most ``MAX_FILE_BYTES``,
 a C81 file at most ``MAX_C81_BYTES``; brackets nested at most ``MAX_NESTING`` deep; a
-dotted key of at most ``MAX_KEY_PARTS`` parts; at most ``MAX_STATIONS`` blade stations,
+dotted key of at most ``MAX_KEY_PARTS`` parts, each key at most ``MAX_KEY_LENGTH``
+characters; at most ``MAX_STATIONS`` blade stations,
 ``MAX_POINT_MASSES`` point masses, ``MAX_DEVICES`` MRF zones and as many SMA actuators;
-an ``extends`` chain at most ``MAX_EXTENDS_DEPTH`` deep.
+an ``extends`` chain at most ``MAX_EXTENDS_DEPTH`` deep.  At most ``MAX_PROBLEMS``
+problems are listed (then how many more there are).
 
 Paths inside a file (``extends``, a C81 ``path``, a study's ``rotors``, a sweep's
 ``rotor``) resolve relative to that file's folder and must stay in it or below it
@@ -48,7 +50,9 @@ MAX_FILE_BYTES = 1 << 20
 MAX_C81_BYTES = 10 << 20
 MAX_NESTING = 16
 MAX_KEY_PARTS = 16
-MAX_STATIONS = 500
+MAX_KEY_LENGTH = 100
+MAX_PROBLEMS = 50
+MAX_STATIONS = 100
 MAX_POINT_MASSES = 50
 MAX_DEVICES = 20
 _COUNT_LIMITS = {
@@ -294,11 +298,25 @@ def _parse(text: str, source: str) -> dict:
                                        f"{MAX_FILE_BYTES} bytes", source)])  # fmt: skip
     check_structure(text, source)
     try:
-        return tomllib.loads(text)
+        raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise DefinitionError([Problem("", _MISSING, f"not valid TOML: {exc}", source)]) from None
     except RecursionError:  # the scan above should prevent it; never a traceback
         raise DefinitionError([Problem("", _MISSING, "nested too deeply", source)]) from None
+    _check_keys(raw, "", source)
+    return raw
+
+
+def _check_keys(table: dict, prefix: str, source: str) -> None:
+    """Refuse keys longer than ``MAX_KEY_LENGTH`` (they are echoed in every message)."""
+    for key, value in table.items():
+        if len(key) > MAX_KEY_LENGTH:
+            raise DefinitionError([Problem(prefix, _MISSING, f"a key of {len(key)} characters "
+                                           f"({key[:20]!r}...); the limit is {MAX_KEY_LENGTH}",
+                                           source)])  # fmt: skip
+        for item in value if isinstance(value, list) else [value]:
+            if isinstance(item, dict):
+                _check_keys(item, f"{prefix}.{key}" if prefix else key, source)
 
 
 def _read_merged(path: Path, depth: int, allow_outside: bool = False) -> dict:
@@ -407,7 +425,8 @@ def _resolve_c81_paths(
 # --- error messages --------------------------------------------------------------------
 def _problems_from_validation(exc: ValidationError, source: str) -> list[Problem]:
     problems = []
-    for err in exc.errors(include_url=False):
+    errors = exc.errors(include_url=False)
+    for err in errors[:MAX_PROBLEMS]:
         loc = [p for p in err["loc"] if p not in _UNION_TAGS]
         path = _format_loc(loc)
         kind = err["type"]
@@ -427,6 +446,9 @@ def _problems_from_validation(exc: ValidationError, source: str) -> list[Problem
             problems.extend(_problem_from_message(path, line, source) for line in text.split("\n"))
         else:
             problems.append(Problem(path, err.get("input", _MISSING), err["msg"], source))
+    if len(errors) > MAX_PROBLEMS:
+        problems.append(Problem("", _MISSING, f"and {len(errors) - MAX_PROBLEMS} more problems "
+                                f"(the first {MAX_PROBLEMS} are listed)", source))  # fmt: skip
     return problems
 
 
