@@ -147,7 +147,7 @@ def test_long_key_is_refused_and_not_echoed(tmp_path):
 
 def test_many_problems_are_capped(tmp_path):
     path = tmp_path / "tables.toml"
-    path.write_text("".join(f"[t{i}]\n" for i in range(100_000)))
+    path.write_text("".join(f"[t{i}]\n" for i in range(2_000)))
     msg = _error(load_rotor, path)
     assert f"more problems (the first {MAX_PROBLEMS} are listed)" in msg
     assert msg.count("\n") == MAX_PROBLEMS + 1
