@@ -165,12 +165,11 @@ def load_rotor(
     name_or_path : str or Path
         ``"bo105-smart"`` or ``"my_rotor.toml"``.
     relative_to : Path, optional
-        Folder of the study or sweep that names the rotor: a relative path resolves
-        there and must stay in it (unless ``allow_outside``).  ``None``: the caller's
-        own path, anywhere.
+        Folder a relative path resolves in (a study's or sweep's own).  The path itself
+        is the caller's and is not confined: :func:`~rotorlab.definition.study.load_study`
+        and :func:`~rotorlab.definition.sweep.load_sweep` confine their entries.
     allow_outside : bool
-        Accept paths leaving their referring file's folder (``relative_to``,
-        ``extends``, C81 ``path``).
+        Accept ``extends`` and C81 ``path`` values leaving their file's folder.
 
     Returns
     -------
@@ -183,7 +182,7 @@ def load_rotor(
     DefinitionError
         Listing every problem found; nothing is half-loaded.
     """
-    path = resolve_rotor_path(name_or_path, relative_to=relative_to, allow_outside=allow_outside)
+    path = resolve_rotor_path(name_or_path, relative_to=relative_to, allow_outside=True)
     raw = _read_merged(path, depth=0, allow_outside=allow_outside)
     return rotor_from_dict(raw, source=str(path), base_dir=path.parent, allow_outside=allow_outside)
 
