@@ -50,7 +50,8 @@ class C81Airfoil(DefinitionModel):
     Attributes
     ----------
     path : str
-        File path, relative to the rotor file that names it (or absolute).
+        File path, relative to the rotor file that names it, in its folder or below it
+        (docs/reliability.md; ``allow_outside=True`` in the loader lifts the rule).
     fallback_lift_slope : float
         1/rad, used by closed-form estimates (Lock number, initial trim guess).
     """
