@@ -268,6 +268,12 @@ def _build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="rebuild the CSV, figures and report from DIR/results.json without running",
     )
+    p.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="replace DIR even when it is not empty and holds no earlier study output "
+        "(everything in it is removed)",
+    )
     p.set_defaults(func=_cmd_study)
 
     p = sub.add_parser(
@@ -370,20 +376,43 @@ def _cmd_sweep(args) -> int:
 def _cmd_study(args) -> int:
     from .analyses.study import run_study
     from .definition.study import load_study
+    from .results import study_output
     from .results.study_report import write_outputs
 
     study, base = load_study(args.study)
     out = Path(args.output or f"study-{study.name}")
+    try:
+        # before any case runs: a bad destination must not cost the run
+        study_output.check_destination(out, overwrite=args.overwrite,
+                                       report_only=args.report_only)  # fmt: skip
+    except study_output.OutputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     if args.report_only:
         path = out / "results.json"
-        if not path.is_file():
-            raise SystemExit(f"error: --report-only needs {path}, which does not exist")
-        results = json.loads(path.read_text(encoding="utf-8"))
+        try:
+            results = json.loads(path.read_text(encoding="utf-8"))
+            if not isinstance(results, dict) or "cases" not in results:
+                raise ValueError("not a study's results (no 'cases')")
+        except (OSError, ValueError) as exc:
+            print(f"error: --report-only cannot read {path}: {exc}", file=sys.stderr)
+            return 2
     else:
         if args.workers is not None and args.workers < 1:
-            raise SystemExit(f"error: --workers must be >= 1, got {args.workers}")
+            print(f"error: --workers must be >= 1, got {args.workers}", file=sys.stderr)
+            return 2
         results = run_study(study, base, workers=args.workers)
-    written = write_outputs(results, out)
+    try:
+        if args.report_only:
+            written = study_output.rewrite_report(results, out, write_outputs)
+        else:
+            written = study_output.write_atomically(results, out, write_outputs)
+    except study_output.OutputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"error: interrupted while writing; {out} is unchanged", file=sys.stderr)
+        return 130
     claims = results.get("seed_claims", [])
     agree = sum(1 for c in claims if c["agrees"])
     n_failed = len(results.get("failed_cases", []))
@@ -393,6 +422,11 @@ def _cmd_study(args) -> int:
         print(f"seed claims: {agree} of {len(claims)} agree (table in the report)")
     print(f"wrote {written['results']}, {len(written['csv'])} CSV tables, "
           f"{len(written['figures'])} figures, {written['report']}")  # fmt: skip
+    if results.get("interrupted"):
+        done, total = results["tasks_finished"], results["tasks_total"]
+        print(f"INTERRUPTED ({results['interrupted_by']}): {done} of {total} tasks finished; "
+              f"{out} holds the partial study", file=sys.stderr)  # fmt: skip
+        return 128 + results["interrupted_signal"]
     return 0
 
 

@@ -11,9 +11,12 @@ its unit in its name.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
+import signal
 import sys
+import threading
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
@@ -230,11 +233,85 @@ def hover_morphing_task(task: dict) -> list[dict]:
     return [d]
 
 
-def _init_worker(numba_threads: int = 1):
-    """Set up a study worker process: its thread limits (workers x threads <= cores)."""
+PR_SET_PDEATHSIG = 1  # linux/prctl.h
+
+
+def _die_with_parent(parent_pid: int) -> None:
+    """Make this worker exit as soon as the process ``parent_pid`` is gone.
+
+    Linux kills it with the parent (``PR_SET_PDEATHSIG``); everywhere a watchdog thread
+    exits when the parent changes (the orphan is re-parented), so that a killed
+    ``rotorlab study`` leaves no worker behind.
+    """
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        with contextlib.suppress(OSError, AttributeError):
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    if os.getppid() != parent_pid:  # the parent died before the signal was armed
+        os._exit(1)
+
+    def watch():
+        while os.getppid() == parent_pid:
+            time.sleep(0.5)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="rotorlab-parent-watchdog", daemon=True).start()
+
+
+def _init_worker(numba_threads: int = 1, parent_pid: int | None = None):
+    """Set up a study worker process: thread limits, death with the parent, no Ctrl-C.
+
+    Ctrl-C at a terminal reaches the workers too; the parent alone handles it (it
+    terminates them), so they ignore it rather than print tracebacks.
+    """
     from ..threads import limit_worker_threads
 
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if parent_pid is not None:
+        _die_with_parent(parent_pid)
     limit_worker_threads(numba_threads)
+
+
+class StudyInterrupted(KeyboardInterrupt):
+    """Ctrl-C (SIGINT) or SIGTERM during a study: stop, keep the finished cases."""
+
+    def __init__(self, signum: int):
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+
+def _raise_interrupted(signum, frame):
+    raise StudyInterrupted(signum)
+
+
+@contextlib.contextmanager
+def _interruptible():
+    """Turn SIGINT and SIGTERM into :class:`StudyInterrupted` inside the block."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = {s: signal.signal(s, _raise_interrupted) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for s, handler in old.items():
+            signal.signal(s, handler)
+
+
+def _stop_pool(pool: ProcessPoolExecutor) -> None:
+    """Cancel the pending tasks and end the running ones now (no waiting for them)."""
+    procs = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for p in procs:
+        with contextlib.suppress(Exception):
+            p.terminate()
+    for p in procs:
+        with contextlib.suppress(Exception):
+            p.join(2.0)
+            if p.is_alive():
+                p.kill()
 
 
 def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None) -> dict:
@@ -271,25 +348,17 @@ def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None
     workers = max(1, min(workers or os.cpu_count() or 1, len(tasks)))
     _say(f"study {study.name}: {len(tasks)} tasks on {workers} worker(s)", t0)
     results: list = [None] * len(tasks)
-    if workers == 1:
-        from ..threads import single_blas_thread
-
-        with single_blas_thread():  # dense problems of a few hundred unknowns
-            for i, task in enumerate(tasks):
-                results[i] = fn(task)
-    else:
-        import multiprocessing
-
-        from ..threads import threads_per_worker
-
-        ctx = multiprocessing.get_context("spawn")  # numba's threads do not survive fork
-        init = {"initializer": _init_worker, "initargs": (threads_per_worker(workers),)}
-        with ProcessPoolExecutor(workers, mp_context=ctx, **init) as pool:
-            futures = {pool.submit(fn, task): i for i, task in enumerate(tasks)}
-            for done, fut in enumerate(as_completed(futures), 1):
-                results[futures[fut]] = fut.result()
-                _say(f"{done}/{len(tasks)} tasks finished", t0)
-    cases = [c for r in results for c in r]
+    interrupted = None
+    try:
+        with _interruptible():
+            _run_tasks(fn, tasks, workers, results, t0)
+    except StudyInterrupted as exc:
+        interrupted = exc.signum
+    finished = sum(r is not None for r in results)
+    if interrupted is not None:
+        _say(f"interrupted ({signal.Signals(interrupted).name}): {finished}/{len(tasks)} tasks "
+             "finished; writing them as a partial study", t0)  # fmt: skip
+    cases = [c for r in results if r is not None for c in r]
     failed = [c for c in cases if c.get("status") == "failed"]
     if failed:
         _say(f"{len(failed)} case(s) failed; they are in results.json with their errors", t0)
@@ -304,7 +373,15 @@ def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None
         "failed_cases": failed,
         "wall_time_s": time.perf_counter() - t0,
         "workers": workers,
+        "interrupted": interrupted is not None,
+        "tasks_total": len(tasks),
+        "tasks_finished": finished,
     }
+    if interrupted is not None:
+        out["interrupted_by"] = signal.Signals(interrupted).name
+        out["interrupted_signal"] = int(interrupted)
+        # the claims compare whole sets of cases; a partial study would judge them wrongly
+        return out
     if study.kind == "forward-flight" and study.seed_claims:
         from ..results.claims import seed_claims
 
@@ -319,3 +396,30 @@ def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None
             for c in out["cases"] if c["rotor"] in SEED_SECTION2
         ]  # fmt: skip
     return out
+
+
+def _run_tasks(fn, tasks: list, workers: int, results: list, t0: float) -> None:
+    """Run ``tasks`` into ``results`` (by index); on an interrupt, what finished stays."""
+    if workers == 1:
+        from ..threads import single_blas_thread
+
+        with single_blas_thread():  # dense problems of a few hundred unknowns
+            for i, task in enumerate(tasks):
+                results[i] = fn(task)
+        return
+    import multiprocessing
+
+    from ..threads import threads_per_worker
+
+    ctx = multiprocessing.get_context("spawn")  # numba's threads do not survive fork
+    init = {"initializer": _init_worker, "initargs": (threads_per_worker(workers), os.getpid())}
+    pool = ProcessPoolExecutor(workers, mp_context=ctx, **init)
+    try:
+        futures = {pool.submit(fn, task): i for i, task in enumerate(tasks)}
+        for done, fut in enumerate(as_completed(futures), 1):
+            results[futures[fut]] = fut.result()
+            _say(f"{done}/{len(tasks)} tasks finished", t0)
+    except BaseException:
+        _stop_pool(pool)  # do not wait for the running tasks
+        raise
+    pool.shutdown(wait=True)

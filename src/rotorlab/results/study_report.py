@@ -353,6 +353,10 @@ def render_html(results: dict, folder: Path, figures: dict[str, Path]) -> str:
         f"{results['workers']} worker(s). Every number below is read from results.json.</p>",
         "<h2>The rotors</h2>",
     ]
+    if results.get("interrupted"):
+        out.insert(-1, f"<p class='no'><b>Interrupted</b> ({html.escape(results['interrupted_by'])}"
+                   f"): {results['tasks_finished']} of {results['tasks_total']} tasks finished; "
+                   "this is a partial study, without the seed claims.</p>")  # fmt: skip
     rows = []
     for rp in results["rotors"]:
         masses = ", ".join(f"{m['name']} {m['mass_kg']:.2f} kg at {m['r_m'] / rp['radius_m']:.2f} R"
