@@ -206,7 +206,7 @@ from rotorlab.results import study_output
 from rotorlab.results.study_report import write_outputs
 import matplotlib.pyplot  # noqa: F401  (loaded before the clock starts)
 results = json.load(open(sys.argv[1]))
-results["description"] = "new"
+results["description"] = sys.argv[3]
 print("writing", flush=True)
 study_output.write_atomically(results, sys.argv[2], write_outputs)
 print("done", flush=True)
@@ -220,21 +220,50 @@ def test_sigkill_while_writing_leaves_old_or_new_output(tmp_path, tiny):
     stored = tmp_path / "results-in.json"
     stored.write_text(json.dumps(tiny[1]))
     env = {**os.environ, "PYTHONPATH": SRC, "OPENBLAS_NUM_THREADS": "1", "MPLBACKEND": "Agg"}
-    seen = set()
-    rng = random.Random(1)
-    for delay in [rng.uniform(0.0, 1.2) for _ in range(4)]:
-        proc = subprocess.Popen([sys.executable, "-c", KILLED_WRITER, str(stored), str(dest)],
+
+    def writer(description):
+        proc = subprocess.Popen([sys.executable, "-c", KILLED_WRITER, str(stored), str(dest),
+                                 description],
                                 stdout=subprocess.PIPE, env=env, text=True)  # fmt: skip
         assert proc.stdout.readline() == "writing\n"
-        time.sleep(delay)
+        return proc
+
+    proc, t = writer("run 0"), time.monotonic()  # once to the end: how long the write phase lasts
+    assert proc.stdout.readline() == "done\n"
+    span = time.monotonic() - t
+    proc.wait()
+    rng = random.Random()
+    killed, before = 0, "run 0"
+    for quarter in range(4):  # a random moment in each quarter of the write phase
+        proc = writer(f"run {quarter + 1}")
+        time.sleep(span * (quarter + rng.random()) / 4)
         proc.kill()
-        proc.wait()
+        killed += proc.wait() == -signal.SIGKILL
         study_output.check_destination(dest)  # the next run's recovery
         assert complete(dest)
-        desc = json.loads((dest / "results.json").read_text())["description"]
-        seen.add(desc)
-        assert desc in (tiny[1]["description"], "new")
+        found = json.loads((dest / "results.json").read_text())["description"]
+        assert found in (before, f"run {quarter + 1}")  # the old output or the new one
+        before = found
         assert sorted(p.name for p in tmp_path.iterdir()) == ["out", "results-in.json"]
+    assert killed >= 2  # the kills landed while writing
+
+
+def test_a_failing_swap_puts_the_old_output_back(tmp_path, tiny, monkeypatch):
+    dest = tmp_path / "out"
+    study_output.write_atomically(tiny[1], dest, write_outputs)
+    old = snapshot(dest)
+    rename = os.rename
+
+    def second_fails(src, dst):
+        if ".rotorlab-new-" in str(src):  # the new folder moving in
+            raise OSError(18, "Invalid cross-device link")
+        rename(src, dst)
+
+    monkeypatch.setattr(study_output.os, "rename", second_fails)
+    with pytest.raises(study_output.OutputError, match="unchanged"):
+        study_output.write_atomically({**tiny[1], "description": "new"}, dest, write_outputs)
+    assert snapshot(dest) == old
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
 
 
 def test_killed_between_the_renames_the_old_output_comes_back(tmp_path, tiny):
@@ -272,6 +301,22 @@ def alive(pid: int) -> bool:
     return state not in "ZX"
 
 
+def gone_within(pids: list[int], seconds: float) -> dict[int, str]:
+    """Wait for ``pids`` to end; kill and return (with their command lines) those left."""
+    end = time.monotonic() + seconds
+    while any(alive(p) for p in pids) and time.monotonic() < end:
+        time.sleep(0.1)
+    left = {}
+    for pid in pids:
+        if alive(pid):
+            try:
+                left[pid] = Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ")[:90]
+                os.kill(pid, signal.SIGKILL)  # a failing test leaves nothing (~250 MB each)
+            except OSError:
+                pass
+    return left
+
+
 def start_study(tmp_path, n_flights):
     path = tiny_study(tmp_path, n_flights, rotors=("bo105-baseline", "bo105-smart"))
     env = {**os.environ, "PYTHONPATH": SRC, "OPENBLAS_NUM_THREADS": "1", "MPLBACKEND": "Agg"}
@@ -305,10 +350,8 @@ def test_workers_die_with_the_study(tmp_path, sig):
     assert len(workers) >= 2
     proc.send_signal(sig)
     proc.wait(10)
-    end = time.monotonic() + 5.0
-    while any(alive(w) for w in workers) and time.monotonic() < end:
-        time.sleep(0.1)
-    assert not [w for w in workers if alive(w)], f"workers outlived the study ({sig.name})"
+    left = gone_within(workers, 5.0)
+    assert not left, f"workers outlived the study ({sig.name}): {left}"
     assert proc.returncode == (-sig if sig == signal.SIGKILL else 128 + sig)
 
 
@@ -323,7 +366,8 @@ def test_ctrl_c_stops_promptly_and_keeps_the_finished_cases(tmp_path):
     assert time.monotonic() - t < 5.0, "Ctrl-C waited for the running tasks"
     assert proc.returncode == 130 and "Traceback" not in err, err
     assert "INTERRUPTED (SIGINT)" in err
-    assert not [w for w in workers if alive(w)]
+    left = gone_within(workers, 5.0)
+    assert not left, f"workers outlived the study: {left}"
     res = json.loads((tmp_path / "out" / "results.json").read_text())
     assert res["interrupted"] is True and res["interrupted_by"] == "SIGINT"
     assert 1 <= res["tasks_finished"] < res["tasks_total"] == 16
