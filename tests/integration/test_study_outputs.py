@@ -117,6 +117,14 @@ def test_a_symlink_destination_is_refused(tmp_path, tiny, no_run, capsys):
     assert list(target.iterdir()) == []
 
 
+@pytest.mark.parametrize("where", [".", "..", "sub/.."])
+def test_the_current_folder_is_refused(tmp_path, tiny, no_run, capsys, monkeypatch, where):
+    (tmp_path / "sub").mkdir()
+    monkeypatch.chdir(tmp_path / "sub")
+    assert main(["study", str(tiny[0]), "-o", where]) == 2
+    assert "current folder" in capsys.readouterr().err
+
+
 def _read_only_place(tmp_path):
     if os.geteuid() != 0:
         ro = tmp_path / "ro"

@@ -98,6 +98,10 @@ def check_destination(dest: str | Path, overwrite: bool = False, report_only: bo
     if dest.exists() and not dest.is_dir():
         raise OutputError(f"output folder {dest} exists and is not a folder; "
                           "give a folder or a path that does not exist")  # fmt: skip
+    full = Path(os.path.abspath(dest))
+    if not report_only and (full.parent == full or Path.cwd().is_relative_to(full)):
+        raise OutputError(f"output folder {dest} is the current folder or holds it; it is "
+                          "replaced whole, so give a folder below it (e.g. -o results)")  # fmt: skip
     if report_only:
         if not (dest / "results.json").is_file():
             raise OutputError(f"--report-only needs {dest / 'results.json'}, which does not exist")
@@ -105,17 +109,17 @@ def check_destination(dest: str | Path, overwrite: bool = False, report_only: bo
             raise OutputError(f"output folder {dest} is not writable")
         return dest
     with contextlib.suppress(OSError):
-        recover(dest)
-    parent = dest.parent
+        recover(full)
+    parent = full.parent
     while not parent.exists() and parent != parent.parent:
         parent = parent.parent
     if not parent.is_dir():
         raise OutputError(f"output folder {dest}: {parent} is not a folder")
     # The staging folder is made beside the destination: try it, os.access does not
     # see read-only mounts and says yes to root.
-    probe = _sibling(dest, ".rotorlab-probe-")
+    probe = _sibling(full, ".rotorlab-probe-")
     try:
-        if dest.parent.exists():
+        if full.parent.exists():
             probe.mkdir()
             probe.rmdir()
         elif not os.access(parent, os.W_OK | os.X_OK):
@@ -173,12 +177,12 @@ def write_atomically(results: dict, dest: str | Path, writer: Callable[[dict, Pa
     OutputError
         When writing fails (a full disk, a lost permission); ``dest`` is then unchanged.
     """
-    dest = Path(dest)
-    dest.parent.mkdir(parents=True, exist_ok=True)
+    shown, dest = dest, Path(os.path.abspath(dest))  # "out/." and "a/../out" have a parent
     stage = _sibling(dest, _NEW)
     aside = _sibling(dest, _OLD)
     shutil.rmtree(stage, ignore_errors=True)
     try:
+        dest.parent.mkdir(parents=True, exist_ok=True)
         stage.mkdir()
         written = writer(results, stage)
         write_marker(stage, results)
@@ -186,8 +190,8 @@ def write_atomically(results: dict, dest: str | Path, writer: Callable[[dict, Pa
     except BaseException as exc:  # a kill or Ctrl-C too: leave no half-written folder
         shutil.rmtree(stage, ignore_errors=True)
         if isinstance(exc, OSError):
-            raise OutputError(f"could not write the study output to {dest} ({exc}); "
-                              f"{dest} is unchanged") from exc  # fmt: skip
+            raise OutputError(f"could not write the study output to {shown} ({exc}); "
+                              f"{shown} is unchanged") from exc  # fmt: skip
         raise
     try:
         if os.path.lexists(dest):
@@ -198,11 +202,11 @@ def write_atomically(results: dict, dest: str | Path, writer: Callable[[dict, Pa
         if not os.path.lexists(dest) and aside.exists():
             os.rename(aside, dest)
         shutil.rmtree(stage, ignore_errors=True)
-        raise OutputError(f"could not move the new study output into {dest} ({exc}); "
-                          f"{dest} is unchanged") from exc  # fmt: skip
+        raise OutputError(f"could not move the new study output into {shown} ({exc}); "
+                          f"{shown} is unchanged") from exc  # fmt: skip
     _fsync_dir(dest.parent)
     shutil.rmtree(aside, ignore_errors=True)
-    return _moved(written, stage, dest)
+    return _moved(written, stage, Path(shown))
 
 
 def _moved(x, stage: Path, dest: Path):
@@ -223,7 +227,7 @@ def rewrite_report(results: dict, dest: str | Path, writer: Callable[[dict, Path
     folder's other files.
     """
     dest = Path(dest)
-    stage = _sibling(dest, _NEW)
+    stage = _sibling(Path(os.path.abspath(dest)), _NEW)
     shutil.rmtree(stage, ignore_errors=True)
     try:
         stage.mkdir()
