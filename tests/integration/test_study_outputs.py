@@ -350,7 +350,7 @@ pytestmark_linux = pytest.mark.skipif(not Path("/proc/self/stat").exists(), reas
 
 
 @pytestmark_linux
-@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM], ids=["SIGKILL", "SIGTERM"])
 def test_workers_die_with_the_study(tmp_path, sig):
     proc = start_study(tmp_path, n_flights=6)
     wait_for(proc, "trimming")  # the workers are up and running cases
