@@ -429,7 +429,8 @@ def _cmd_study(args) -> int:
         done, total = results["tasks_finished"], results["tasks_total"]
         print(f"INTERRUPTED ({results['interrupted_by']}): {done} of {total} tasks finished; "
               f"{out} holds the partial study", file=sys.stderr)  # fmt: skip
-        return 128 + results["interrupted_signal"]
+        signum = results.get("interrupted_signal")
+        return 128 + signum if signum else 1
     return 0
 
 

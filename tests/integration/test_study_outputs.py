@@ -301,6 +301,13 @@ def children(pid: int) -> list[int]:
     return found
 
 
+def cmdline(pid: int) -> bytes:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return b""
+
+
 def alive(pid: int) -> bool:
     try:
         state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
@@ -381,6 +388,23 @@ def test_ctrl_c_stops_promptly_and_keeps_the_finished_cases(tmp_path):
     assert 1 <= res["tasks_finished"] < res["tasks_total"] == 16
     assert len(res["cases"]) == res["tasks_finished"]
     assert "Interrupted" in (tmp_path / "out" / "report.html").read_text()
+
+
+@pytestmark_linux
+def test_a_dead_worker_loses_no_finished_case(tmp_path):
+    """A worker killed (out of memory, by hand): the finished cases are written, exit 1."""
+    proc = start_study(tmp_path, n_flights=8)
+    wait_for(proc, "1/16 tasks finished")
+    workers = [w for w in children(proc.pid) if b"spawn_main" in cmdline(w)]
+    os.kill(workers[0], signal.SIGKILL)
+    _, err = proc.communicate(timeout=30)
+    assert proc.returncode == 1 and "Traceback" not in err, err
+    assert "INTERRUPTED (a worker process died" in err
+    left = gone_within(workers, 5.0)
+    assert not left, f"workers outlived the study: {left}"
+    res = json.loads((tmp_path / "out" / "results.json").read_text())
+    assert res["interrupted"] is True and res["interrupted_signal"] is None
+    assert 1 <= res["tasks_finished"] == len(res["cases"]) < 16
 
 
 WATCHED = """

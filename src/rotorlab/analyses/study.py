@@ -19,6 +19,7 @@ import sys
 import threading
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 import numpy as np
@@ -348,16 +349,18 @@ def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None
     workers = max(1, min(workers or os.cpu_count() or 1, len(tasks)))
     _say(f"study {study.name}: {len(tasks)} tasks on {workers} worker(s)", t0)
     results: list = [None] * len(tasks)
-    interrupted = None
+    interrupted, signum = None, None  # why the study stopped early, the signal if any
     try:
         with _interruptible():
             _run_tasks(fn, tasks, workers, results, t0)
     except StudyInterrupted as exc:
-        interrupted = exc.signum
+        interrupted, signum = signal.Signals(exc.signum).name, int(exc.signum)
+    except BrokenProcessPool as exc:  # a worker killed (out of memory, by hand) or crashed
+        interrupted = f"a worker process died: {exc}"
     finished = sum(r is not None for r in results)
     if interrupted is not None:
-        _say(f"interrupted ({signal.Signals(interrupted).name}): {finished}/{len(tasks)} tasks "
-             "finished; writing them as a partial study", t0)  # fmt: skip
+        _say(f"interrupted ({interrupted}): {finished}/{len(tasks)} tasks finished; writing "
+             "them as a partial study", t0)  # fmt: skip
     cases = [c for r in results if r is not None for c in r]
     failed = [c for c in cases if c.get("status") == "failed"]
     if failed:
@@ -378,8 +381,8 @@ def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None
         "tasks_finished": finished,
     }
     if interrupted is not None:
-        out["interrupted_by"] = signal.Signals(interrupted).name
-        out["interrupted_signal"] = int(interrupted)
+        out["interrupted_by"] = interrupted
+        out["interrupted_signal"] = signum
         # the claims compare whole sets of cases; a partial study would judge them wrongly
         return out
     if study.kind == "forward-flight" and study.seed_claims:
