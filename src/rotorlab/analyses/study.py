@@ -5,8 +5,8 @@ deflections, N/rev hub loads and lowest dampings, then (if asked) the free-wake 
 started from it, with the same outputs.  Tasks run in worker processes (``workers``,
 default: the machine's cores), each with BLAS on one thread and numba on
 ``cores // workers`` (``rotorlab.threads.limit_worker_threads``) so the processes do not
-compete.  The result is a plain JSON-ready dict (``results.json``): every number with
-its unit in its name.
+compete; they die with the study (even a killed one).  The result is a plain JSON-ready
+dict (``results.json``): every number with its unit in its name.
 """
 
 from __future__ import annotations
@@ -247,6 +247,8 @@ def _die_with_parent(parent_pid: int) -> None:
     if sys.platform.startswith("linux"):
         import ctypes
 
+        # The signal follows the parent *thread* that started the worker: the pool starts
+        # its workers from submit(), in the study's main thread, which ends last.
         with contextlib.suppress(OSError, AttributeError):
             libc = ctypes.CDLL(None, use_errno=True)
             libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
@@ -303,6 +305,8 @@ def _interruptible():
 
 def _stop_pool(pool: ProcessPoolExecutor) -> None:
     """Cancel the pending tasks and end the running ones now (no waiting for them)."""
+    # The pool has no public way to end a running task before Python 3.14
+    # (terminate_workers); its process table is the only handle on the workers.
     procs = list((getattr(pool, "_processes", None) or {}).values())
     pool.shutdown(wait=False, cancel_futures=True)
     for p in procs:
@@ -324,6 +328,9 @@ def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None
         Folder the study's rotor files resolve in.
     workers : int, optional
         Worker processes (default ``os.cpu_count()``; 1 runs in this process).
+
+    Ctrl-C, SIGTERM or a dead worker stop the study early: the finished cases are
+    returned with ``interrupted`` true and ``interrupted_by`` saying why.
     """
     t0 = time.perf_counter()
     common = {"base_dir": str(base_dir), "t0": t0}
