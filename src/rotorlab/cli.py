@@ -7,11 +7,99 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
+from typing import NoReturn
 
 from . import __version__
 from .errors import ConvergenceError, DefinitionError
+
+
+# Option types: argparse names the option in its message ("argument --thrust: ...") and
+# exits with status 2 before any work, so a bad value never reaches an analysis.
+def _number(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
+
+
+def _finite(text: str) -> float:
+    """Parse a finite float (no inf or nan)."""
+    value = _number(text)
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"must be a finite number, got {text!r}")
+    return value
+
+
+def _positive(text: str) -> float:
+    """Parse a finite float > 0."""
+    value = _number(text)
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
+    return value
+
+
+def _non_negative(text: str) -> float:
+    """Parse a finite float >= 0."""
+    value = _number(text)
+    if not (math.isfinite(value) and value >= 0):
+        raise argparse.ArgumentTypeError(f"must be a finite number >= 0, got {text!r}")
+    return value
+
+
+def _fraction(text: str) -> float:
+    """Parse a float in (0, 1]."""
+    value = _number(text)
+    if not 0 < value <= 1:
+        raise argparse.ArgumentTypeError(f"must be a number in (0, 1], got {text!r}")
+    return value
+
+
+def _integer(text: str, low: int) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an integer >= {low}, got {text!r}") from None
+    if value < low:
+        raise argparse.ArgumentTypeError(f"must be an integer >= {low}, got {text!r}")
+    return value
+
+
+def _positive_int(text: str) -> int:
+    """Parse an integer >= 1."""
+    return _integer(text, 1)
+
+
+def _non_negative_int(text: str) -> int:
+    """Parse an integer >= 0."""
+    return _integer(text, 0)
+
+
+def _output_file(text: str) -> str:
+    """Accept a file path whose folder exists and that is not a folder itself."""
+    path = Path(text)
+    if not text or path.is_dir():
+        raise argparse.ArgumentTypeError(f"must be a file path, got the folder {text!r}")
+    if not path.parent.is_dir():
+        raise argparse.ArgumentTypeError(
+            f"folder {str(path.parent)!r} of {text!r} does not exist (create it first)"
+        )
+    return text
+
+
+def _fail(message: str) -> NoReturn:
+    """Print a usage error naming the option and exit with status 2 (no traceback)."""
+    print(f"error: {message}", file=sys.stderr)
+    raise SystemExit(2)
+
+
+def _print_warnings(warnings) -> None:
+    """Print each model-validity warning of a result to stderr."""
+    for w in warnings:
+        print(f"warning: {w}", file=sys.stderr)
+
 
 _EPILOG = """\
 Rotors are named by a bundled name (see 'rotorlab list') or by a TOML file path.
@@ -83,17 +171,19 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("rotor", help="rotor file path or bundled rotor name")
     speed = p.add_mutually_exclusive_group()
     speed.add_argument(
-        "--omega", type=float, metavar="RAD_S", help="rotor speed in rad/s (default: nominal)"
+        "--omega", type=_positive, metavar="RAD_S", help="rotor speed in rad/s (default: nominal)"
     )
     speed.add_argument(
-        "--omega-fraction", type=float, metavar="F", help="rotor speed as a fraction of nominal"
+        "--omega-fraction", type=_positive, metavar="F", help="rotor speed as a fraction of nominal"
     )
     _add_structure_options(p)
     p.add_argument(
-        "--collective-deg", type=float, default=0.0, help="collective pitch, deg (default 0)"
+        "--collective-deg", type=_finite, default=0.0, help="collective pitch, deg (default 0)"
     )
     p.add_argument("--static", action="store_true", help="linearize about the static equilibrium")
-    p.add_argument("--n-modes", type=int, default=10, help="how many modes to list (default 10)")
+    p.add_argument(
+        "--n-modes", type=_positive_int, default=10, help="how many modes to list (default 10)"
+    )
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=_cmd_modes)
 
@@ -104,14 +194,27 @@ def _build_parser() -> argparse.ArgumentParser:
         "speed (by eigenvector continuity) and draw them with the 1/rev..6/rev lines.",
     )
     p.add_argument("rotor", help="rotor file path or bundled rotor name")
-    p.add_argument("-o", "--output", default="fan.png", help="PNG file to write (default fan.png)")
     p.add_argument(
-        "--max-fraction", type=float, default=1.2, help="highest speed / nominal (default 1.2)"
+        "-o",
+        "--output",
+        type=_output_file,
+        default="fan.png",
+        help="PNG file to write (default fan.png)",
     )
-    p.add_argument("--points", type=int, default=25, help="number of rotor speeds (default 25)")
-    p.add_argument("--n-modes", type=int, default=8, help="modes to track (default 8)")
+    p.add_argument(
+        "--max-fraction", type=_positive, default=1.2, help="highest speed / nominal (default 1.2)"
+    )
+    p.add_argument(
+        "--points", type=_positive_int, default=25, help="number of rotor speeds (default 25)"
+    )
+    p.add_argument("--n-modes", type=_positive_int, default=8, help="modes to track (default 8)")
     _add_structure_options(p)
-    p.add_argument("--json", metavar="FILE", help="also write the tracked frequencies as JSON")
+    p.add_argument(
+        "--json",
+        type=_output_file,
+        metavar="FILE",
+        help="also write the tracked frequencies as JSON",
+    )
     p.set_defaults(func=_cmd_fanplot)
 
     p = sub.add_parser(
@@ -126,28 +229,34 @@ def _build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("rotor", help="rotor file path or bundled rotor name")
     p.add_argument(
-        "--mu", type=float, required=True, help="advance ratio V cos(alpha_s) / (Omega R), 0-0.6"
+        "--mu", type=_finite, required=True, help="advance ratio V cos(alpha_s) / (Omega R), 0-0.6"
     )
     p.add_argument(
         "--shaft-deg",
-        type=float,
+        type=_finite,
         default=0.0,
         help="forward shaft tilt, deg (propulsive: first guess)",
     )
     p.add_argument("--trim", choices=["wind-tunnel", "propulsive"], default="wind-tunnel")
-    p.add_argument("--thrust", type=float, help="wind-tunnel target thrust, N")
+    p.add_argument("--thrust", type=_positive, help="wind-tunnel target thrust, N")
     p.add_argument(
-        "--roll-moment", type=float, default=0.0, help="target hub roll moment Mx, N m (default 0)"
+        "--roll-moment",
+        type=_finite,
+        default=0.0,
+        help="target hub roll moment Mx, N m (default 0)",
     )
     p.add_argument(
         "--pitch-moment",
-        type=float,
+        type=_finite,
         default=0.0,
         help="target hub pitch moment My, N m (default 0)",
     )
-    p.add_argument("--weight", type=float, help="propulsive trim: aircraft weight, N")
+    p.add_argument("--weight", type=_positive, help="propulsive trim: aircraft weight, N")
     p.add_argument(
-        "--flat-plate-area", type=float, default=0.0, help="propulsive trim: parasite area f, m^2"
+        "--flat-plate-area",
+        type=_non_negative,
+        default=0.0,
+        help="propulsive trim: parasite area f, m^2",
     )
     _add_response_options(p)
     p.add_argument("--json", action="store_true", help="print the result as JSON")
@@ -173,9 +282,9 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--shaft-deg", default="0", help="forward shaft tilt, deg (one value or one per mu)"
     )
-    p.add_argument("--thrust", type=float, required=True, help="target thrust, N")
-    p.add_argument("--roll-moment", type=float, default=0.0, help="target hub roll moment, N m")
-    p.add_argument("--pitch-moment", type=float, default=0.0, help="target hub pitch moment, N m")
+    p.add_argument("--thrust", type=_positive, required=True, help="target thrust, N")
+    p.add_argument("--roll-moment", type=_finite, default=0.0, help="target hub roll moment, N m")
+    p.add_argument("--pitch-moment", type=_finite, default=0.0, help="target hub pitch moment, N m")
     p.add_argument("--method", choices=["floquet", "mbc"], default="floquet")
     p.add_argument(
         "--inflow-dynamics",
@@ -184,10 +293,10 @@ def _build_parser() -> argparse.ArgumentParser:
         help="inflow perturbations: frozen (as the seed) or Pitt-Peters three-state dynamic "
         "inflow (with --method mbc)",
     )
-    p.add_argument("--n-modes", type=int, default=12, help="modes to print (default 12)")
+    p.add_argument("--n-modes", type=_positive_int, default=12, help="modes to print (default 12)")
     p.add_argument(
         "--max-frequency",
-        type=float,
+        type=_positive,
         default=6.0,
         metavar="PER_REV",
         help="print and plot only modes below this frequency (default 6/rev: without "
@@ -211,26 +320,28 @@ def _build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("rotor", help="rotor file path or bundled rotor name")
     p.add_argument(
-        "--mrf-factor", type=float, help="activate every MRF zone with this stiffness factor (0-1]"
+        "--mrf-factor",
+        type=_fraction,
+        help="activate every MRF zone with this stiffness factor (0-1]",
     )
     sma = p.add_mutually_exclusive_group()
     sma.add_argument(
         "--sma-force",
-        type=float,
+        type=_positive,
         metavar="N",
         help="activate the first SMA actuator with this force",
     )
     sma.add_argument(
         "--sma-ribbons",
-        type=int,
+        type=_positive_int,
         metavar="K",
         help="activate the first SMA actuator with K ribbons",
     )
     p.add_argument(
-        "--tip-mass", type=float, metavar="KG", help="mass of the outermost point mass, kg"
+        "--tip-mass", type=_non_negative, metavar="KG", help="mass of the outermost point mass, kg"
     )
     p.add_argument(
-        "--thrust", type=float, metavar="N", help="hover thrust, N (default: blade in vacuum)"
+        "--thrust", type=_positive, metavar="N", help="hover thrust, N (default: blade in vacuum)"
     )
     p.add_argument(
         "--stability",
@@ -262,7 +373,9 @@ def _build_parser() -> argparse.ArgumentParser:
         help="study file or bundled study name (default seed-forward-flight)",
     )
     p.add_argument("-o", "--output", metavar="DIR", help="output folder (default study-NAME)")
-    p.add_argument("--workers", type=int, metavar="N", help="worker processes (default: the cores)")
+    p.add_argument(
+        "--workers", type=_positive_int, metavar="N", help="worker processes (default: the cores)"
+    )
     p.add_argument(
         "--report-only",
         action="store_true",
@@ -286,13 +399,15 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("sweep", help="sweep file or bundled sweep name")
     p.add_argument("-o", "--store", metavar="FILE", help="SQLite store (default NAME.sqlite)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="existing Dask scheduler, tcp://...")
-    p.add_argument("--workers", type=int, metavar="N", help="local workers (default: cores)")
+    p.add_argument(
+        "--workers", type=_positive_int, metavar="N", help="local workers (default: cores)"
+    )
     p.add_argument(
         "--plot", metavar="DIR", help="write feasibility maps, cases.csv and best.csv to DIR"
     )
     p.add_argument(
         "--optimize",
-        type=int,
+        type=_positive_int,
         metavar="N",
         help="then maximize the morphing (COBYLA, N evaluations) within the damping margin "
         "and the 4/rev bound, over the sweep's range parameters",
@@ -409,21 +524,24 @@ def _add_response_options(p):
     )
     p.add_argument(
         "--wake-step",
-        type=float,
+        type=_positive,
         default=10.0,
         metavar="DEG",
         help="free wake: azimuth and wake-age step (deg; 360/step a multiple of the blades)",
     )
     p.add_argument(
         "--wake-turns",
-        type=float,
+        type=_positive,
         default=2.0,
         metavar="REVS",
         help="free wake: free tip-vortex length (revolutions; a prescribed far wake follows "
         "to 4 R from the rotor)",
     )
     p.add_argument(
-        "--harmonics", type=int, default=8, help="harmonics of the blade response (default 8)"
+        "--harmonics",
+        type=_positive_int,
+        default=8,
+        help="harmonics of the blade response (default 8)",
     )
     _add_structure_options(p)
 
@@ -452,7 +570,7 @@ def _trimmed(args, rotor, flight, target, progress=None):
         wake = FreeWakeSettings(azimuth_step_deg=args.wake_step, free_turns=args.wake_turns)
         wake.azimuths(rotor.rotor.number_of_blades)
     except ValueError as exc:
-        raise SystemExit(f"error: {exc}") from None
+        _fail(f"--wake-step/--wake-turns: {exc}")
 
     def report(message):
         print(f"  {message}", file=sys.stderr, flush=True)
@@ -460,8 +578,8 @@ def _trimmed(args, rotor, flight, target, progress=None):
     from .analyses.freewake import CouplingSettings
 
     if flight.advance_ratio < CouplingSettings().min_advance_ratio:
-        raise SystemExit(
-            f"error: --inflow free-wake needs --mu >= {CouplingSettings().min_advance_ratio:g} "
+        _fail(
+            f"--inflow free-wake needs --mu >= {CouplingSettings().min_advance_ratio:g} "
             f"(got {flight.advance_ratio:g}): in hover and at low speed the wake-trim coupling "
             "converges to a spurious state or not at all (docs/freewake.md); use a linear inflow"
         )
@@ -477,14 +595,18 @@ def _trim_settings(args):
     try:
         return TrimSettings(harmonics=args.harmonics)
     except ValueError as exc:
-        raise SystemExit(f"error: --harmonics: {exc}") from None
+        _fail(f"--harmonics: {exc}")
 
 
 def _add_structure_options(p):
     g = p.add_argument_group("discretization")
-    g.add_argument("--n-flap", type=int, default=8, help="flap shape functions (default 8)")
-    g.add_argument("--n-lag", type=int, default=8, help="lag shape functions (default 8)")
-    g.add_argument("--n-torsion", type=int, default=5, help="torsion shape functions (default 5)")
+    g.add_argument(
+        "--n-flap", type=_positive_int, default=8, help="flap shape functions (default 8)"
+    )
+    g.add_argument("--n-lag", type=_positive_int, default=8, help="lag shape functions (default 8)")
+    g.add_argument(
+        "--n-torsion", type=_positive_int, default=5, help="torsion shape functions (default 5)"
+    )
     g.add_argument(
         "--shape-functions",
         choices=("blade-modes", "uniform-cantilever"),
@@ -494,7 +616,7 @@ def _add_structure_options(p):
     )
     g.add_argument(
         "--strain-rate-damping",
-        type=float,
+        type=_non_negative,
         default=0.0,
         metavar="S",
         help="Kelvin-Voigt structural damping eta, s (zeta = eta omega / 2 for an elastic mode; default 0)",
@@ -513,12 +635,10 @@ def _settings(args):
             strain_rate_damping=args.strain_rate_damping,
         )
     except ValueError as exc:
-        raise SystemExit(f"error: {exc}") from None
+        _fail(f"{exc}")
 
 
 def _cmd_modes(args) -> int:
-    import math
-
     from .analyses.modes import rotating_modes
     from .definition import load_rotor
     from .results.text import format_modes
@@ -527,8 +647,19 @@ def _cmd_modes(args) -> int:
     omega = args.omega
     if args.omega_fraction is not None:
         omega = args.omega_fraction * rotor.rotor.rotor_speed
-    if omega is not None and not (math.isfinite(omega) and omega > 0):
-        raise SystemExit(f"error: rotor speed must be a positive number of rad/s, got {omega}")
+    if omega is not None:
+        # The rotor file's tip-Mach rule applies to an overridden speed too: a speed in RPM
+        # given as rad/s would otherwise pass silently.
+        option = "--omega" if args.omega is not None else "--omega-fraction"
+        value = args.omega if args.omega is not None else args.omega_fraction
+        mach = rotor.tip_speed / rotor.rotor.rotor_speed * omega / rotor.atmosphere.speed_of_sound
+        if not mach < 1.0:
+            _fail(
+                f"{option}: {value:g} gives {omega:g} rad/s, a tip Mach number of {mach:.2f}; "
+                "allowed: a rotor speed below Mach 1 at the tip (rad/s = RPM * pi / 30)"
+            )
+    if not -45.0 <= args.collective_deg <= 45.0:
+        _fail(f"--collective-deg: got {args.collective_deg:g}; allowed: -45 to 45 deg")
     res = rotating_modes(
         rotor,
         omega=omega,
@@ -548,8 +679,10 @@ def _cmd_fanplot(args) -> int:
     from .definition import load_rotor
     from .results.plots import fan_plot
 
-    if not (0 < args.max_fraction <= 3 and args.points >= 2):
-        raise SystemExit("error: --max-fraction must be in (0, 3] and --points >= 2")
+    if not args.max_fraction <= 3:
+        _fail(f"--max-fraction: got {args.max_fraction:g}; allowed: (0, 3]")
+    if args.points < 2:
+        _fail(f"--points: got {args.points}; allowed: an integer >= 2")
     rotor = load_rotor(args.rotor)
 
     def progress(i, n):
@@ -620,15 +753,13 @@ def _cmd_trim(args) -> int:
     flight = flight_condition(args.mu, args.shaft_deg)
     if args.trim == "wind-tunnel":
         if args.thrust is None or not args.thrust > 0:
-            raise SystemExit("error: --thrust (N, > 0) is required for a wind-tunnel trim")
+            _fail("--thrust (N, > 0) is required for a wind-tunnel trim")
         target = WindTunnelTrim(
             thrust=args.thrust, roll_moment=args.roll_moment, pitch_moment=args.pitch_moment
         )
     else:
         if args.weight is None or not args.weight > 0 or args.flat_plate_area < 0:
-            raise SystemExit(
-                "error: a propulsive trim needs --weight (N, > 0) and --flat-plate-area (m^2, >= 0)"
-            )
+            _fail("a propulsive trim needs --weight (N, > 0) and --flat-plate-area (m^2, >= 0)")
         target = PropulsiveTrim(weight=args.weight, flat_plate_area=args.flat_plate_area)
 
     def progress(it, norm):
@@ -661,11 +792,9 @@ def _floats(text, name):
     try:
         values = [float(v) for v in str(text).split(",") if v.strip()]
     except ValueError:
-        raise SystemExit(
-            f"error: {name} must be a number or a comma-separated list of numbers, got {text!r}"
-        ) from None
-    if not values:
-        raise SystemExit(f"error: {name} is empty")
+        values = [math.nan]
+    if not values or not all(math.isfinite(v) for v in values):
+        _fail(f"{name} must be a finite number or a comma-separated list of them, got {text!r}")
     return values
 
 
@@ -681,8 +810,8 @@ def _cmd_stability(args) -> int:
     dynamic = None
     if args.inflow_dynamics == "pitt-peters":
         if args.method != "mbc":
-            raise SystemExit(
-                "error: --inflow-dynamics pitt-peters is coupled in the multiblade system: use --method mbc"
+            _fail(
+                "--inflow-dynamics pitt-peters is coupled in the multiblade system: use --method mbc"
             )
         from .aero.dynamic_inflow import PittPeters
 
@@ -692,11 +821,9 @@ def _cmd_stability(args) -> int:
     if len(tilts) == 1:
         tilts = tilts * len(mus)
     if len(tilts) != len(mus):
-        raise SystemExit(
-            f"error: --shaft-deg needs one value or {len(mus)} (one per --mu), got {len(tilts)}"
-        )
+        _fail(f"--shaft-deg needs one value or {len(mus)} (one per --mu), got {len(tilts)}")
     if not args.thrust > 0:
-        raise SystemExit("error: --thrust must be > 0 N")
+        _fail("--thrust must be > 0 N")
     _trim_settings(args)  # validate before the first case
     target = WindTunnelTrim(
         thrust=args.thrust, roll_moment=args.roll_moment, pitch_moment=args.pitch_moment
@@ -738,14 +865,12 @@ def _cmd_morph(args) -> int:
     raw = rotor.model_dump(mode="python", exclude_none=True)
     if args.mrf_factor is not None:
         if not raw["mrf_zones"]:
-            raise SystemExit(f"error: --mrf-factor: rotor {rotor.name} has no MRF zone")
+            _fail(f"--mrf-factor: rotor {rotor.name} has no MRF zone")
         for z in raw["mrf_zones"]:
             z.update(stiffness_factor=args.mrf_factor, active=True)
     if args.sma_force is not None or args.sma_ribbons is not None:
         if not raw["sma_actuators"]:
-            raise SystemExit(
-                f"error: --sma-force/--sma-ribbons: rotor {rotor.name} has no SMA actuator"
-            )
+            _fail(f"--sma-force/--sma-ribbons: rotor {rotor.name} has no SMA actuator")
         a = raw["sma_actuators"][0]
         a.pop("force", None)
         a.pop("ribbons", None)
@@ -757,13 +882,13 @@ def _cmd_morph(args) -> int:
         a["active"] = True
     if args.tip_mass is not None:
         if not raw["point_masses"]:
-            raise SystemExit(f"error: --tip-mass: rotor {rotor.name} has no point mass")
+            _fail(f"--tip-mass: rotor {rotor.name} has no point mass")
         max(raw["point_masses"], key=lambda p: p["position"])["mass"] = args.tip_mass
     rotor = rotor_from_dict(raw, source="command-line overrides")
     if args.stability and args.thrust is None:
-        raise SystemExit("error: --stability needs --thrust (the blade is trimmed in hover first)")
+        _fail("--stability needs --thrust (the blade is trimmed in hover first)")
     if args.thrust is not None and not args.thrust > 0:
-        raise SystemExit("error: --thrust must be > 0 N")
+        _fail("--thrust must be > 0 N")
     print(
         f"  morph: equilibria of {rotor.name} (actuated and non-actuated) ...",
         file=sys.stderr,

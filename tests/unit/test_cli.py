@@ -73,9 +73,10 @@ def test_modes_at_a_fraction_of_rotor_speed(capsys):
     assert json.loads(capsys.readouterr().out)["omega_rad_s"] == pytest.approx(22.2)
 
 
-def test_modes_rejects_bad_speed():
-    with pytest.raises(SystemExit, match="positive"):
+def test_modes_rejects_bad_speed(capsys):
+    with pytest.raises(SystemExit) as exc:
         main(["modes", "bo105-smart", "--omega", "-3"])
+    assert exc.value.code == 2 and "--omega" in capsys.readouterr().err
 
 
 def test_fanplot_writes_png_and_json(tmp_path, capsys):
@@ -121,10 +122,9 @@ def test_trim_bad_input_is_a_clear_error(extra, message, capsys):
     try:
         code = main(["trim", "bo105-baseline", *extra])
     except SystemExit as exc:
-        code, text = 1, str(exc)
-    else:
-        text = capsys.readouterr().err
-    assert code != 0 and message in text
+        code = exc.code
+    text = capsys.readouterr().err
+    assert code == 2 and message in text
 
 
 def test_stability_json_sorted_least_damped_first(tmp_path, capsys):
@@ -187,9 +187,10 @@ def test_morph_cli_overrides_and_plot(tmp_path, capsys):
     assert (tmp_path / "morph.png").read_bytes()[:4] == b"\x89PNG"
 
 
-def test_morph_stability_needs_thrust():
-    with pytest.raises(SystemExit, match="needs --thrust"):
+def test_morph_stability_needs_thrust(capsys):
+    with pytest.raises(SystemExit) as exc:
         main(["morph", "bo105-smart", "--stability"])
+    assert exc.value.code == 2 and "needs --thrust" in capsys.readouterr().err
 
 
 def test_stability_with_dynamic_inflow_cli(capsys):
@@ -199,7 +200,8 @@ def test_stability_with_dynamic_inflow_cli(capsys):
     assert main(args) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["dynamic_inflow"] is True and len(data["inflow_modes"]) >= 1
-    with pytest.raises(SystemExit, match="method mbc"):
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as exc:
         main(
             [
                 "stability",
@@ -212,6 +214,7 @@ def test_stability_with_dynamic_inflow_cli(capsys):
                 "pitt-peters",
             ]
         )
+    assert exc.value.code == 2 and "method mbc" in capsys.readouterr().err
 
 
 def test_articulated_example_trims_and_is_stable_from_the_cli(capsys):
