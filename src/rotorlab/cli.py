@@ -777,6 +777,8 @@ def _cmd_trim(args) -> int:
         print(format_trim(tr))
         if tr is not res:
             print(format_free_wake(res))
+    if tr.hub.unavailable:
+        print(f"note: --harmonics {args.harmonics}: {tr.hub.unavailable}", file=sys.stderr)
     if args.plot:
         paths = trim_plots(tr, args.plot)
         if tr is not res:

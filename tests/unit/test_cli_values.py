@@ -1,5 +1,7 @@
 """Command-line values and model checks: bad input is exit status 2 naming the option."""
 
+import json
+
 import pytest
 
 from rotorlab.cli import main
@@ -74,3 +76,78 @@ def test_fanplot_into_a_missing_folder_is_exit_2_and_writes_nothing(tmp_path, ca
     )
     assert code == 2 and "--json" in err
     assert not list(tmp_path.iterdir())
+
+
+# --- N/rev hub loads need harmonics >= blades + 1 --------------------------------------
+
+
+def test_nbrev_rule_numerically_the_load_settles_at_blades_plus_one():
+    # The rule hubloads.min_harmonics_for_nbrev states, checked where it bites: on the
+    # 4-bladed rotor the 4/rev hub loads are 0 with 1 harmonic, still wrong with 4, and
+    # settled from 5 on (within 1 % of 8 harmonics).
+    from rotorlab.analyses.hubloads import hub_loads_from_root, min_harmonics_for_nbrev
+    from rotorlab.analyses.trim import TrimSettings, flight_condition, trim
+    from rotorlab.definition import load_rotor
+    from rotorlab.definition.flight import WindTunnelTrim
+
+    rotor = load_rotor("bo105-baseline")
+    assert min_harmonics_for_nbrev(4) == 5
+    flight, target = flight_condition(0.25, 4.0), WindTunnelTrim(thrust=25000.0)
+    amp = {}
+    for h in (1, 4, 5, 8):
+        tr = trim(rotor, flight, target, settings=TrimSettings(harmonics=h))
+        hub = hub_loads_from_root(tr.root_coefficients, tr.model.beam.root, 4)
+        amp[h] = hub.amplitude(4)
+        if h < 5:
+            assert tr.hub.unavailable and "at least 5" in tr.hub.unavailable
+            with pytest.raises(ValueError, match="at least 5 harmonics"):
+                tr.hub.nbrev()
+        else:
+            assert tr.hub.unavailable is None
+    ref = amp[8]
+    assert max(amp[1]) < 1e-6 * max(ref)  # zero up to rounding
+    assert max(abs(amp[4] / ref - 1)) > 0.05
+    assert max(abs(amp[5] / ref - 1)) < 0.01
+
+
+def test_trim_with_too_few_harmonics_says_nbrev_loads_are_not_available(capsys):
+    argv = [*TRIM, "--thrust", "25000", "--harmonics", "1"]
+    assert main(argv) == 0
+    captured = capsys.readouterr()
+    assert "4/rev hub    not available" in captured.out and "at least 5" in captured.out
+    assert "--harmonics 1" in captured.err
+    assert main([*argv, "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["hub_loads_nbrev"] is None
+    assert "at least 5 harmonics" in data["hub_loads_nbrev_unavailable"]
+    assert main([*TRIM, "--thrust", "25000", "--harmonics", "5", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["hub_loads_nbrev"]["Fz"] > 0 and data["hub_loads_nbrev_unavailable"] is None
+
+
+def test_study_with_too_few_harmonics_is_refused_before_any_case(tmp_path, capsys):
+    study = tmp_path / "low.toml"
+    study.write_text(
+        'name = "low"\nkind = "forward-flight"\nrotors = ["bo105-baseline"]\n'
+        "[[flights]]\nadvance_ratio = 0.15\nshaft_tilt_deg = 2.0\n"
+        "[target]\nthrust = 25000.0\n[numerics]\nharmonics = 4\n"
+    )
+    out = tmp_path / "out"
+    code, err, _ = _exit_and_err(["study", str(study), "-o", str(out)], capsys)
+    assert code == 2
+    assert "numerics.harmonics" in err and "got 4" in err and "4 blades" in err
+    assert "at least 5" in err
+    assert not out.exists()
+
+
+def test_sweep_with_too_few_harmonics_is_refused_before_any_case(tmp_path, capsys):
+    sweep = tmp_path / "low.toml"
+    sweep.write_text(
+        'name = "low"\nrotor = "bo105-smart"\nanalyses = ["trim"]\nharmonics = 2\n'
+        '[[parameters]]\npath = "point_masses.M.mass"\nvalues = [0.5, 1.0]\n'
+    )
+    store = tmp_path / "low.sqlite"
+    code, err, _ = _exit_and_err(["sweep", str(sweep), "-o", str(store)], capsys)
+    assert code == 2
+    assert "harmonics" in err and "got 2" in err and "4 blades" in err and "at least 5" in err
+    assert not store.exists()

@@ -51,7 +51,8 @@ def nbrev_by_harmonics():
             SEED_TARGET,
             settings=TrimSettings(harmonics=h),
         )
-        nb = tr.hub.nbrev()
+        # The raw summation: tr.hub refuses N/rev loads below blades + 1 harmonics.
+        nb = hub_loads_from_root(tr.root_coefficients, tr.model.beam.root, 4).nbrev()
         out[h] = np.array(
             [nb[k] for k in ("in_plane_force", "out_of_plane_force", "in_plane_moment", "torque")]
         )

@@ -9,6 +9,18 @@ aft, y starboard, z up), moments taken about the hub centre, and the blades summ
     M_hub(psi) = sum_m M_r e_r + M_l e_l + M_z e_z + r_0 e_r x S
 
 With identical blades in a periodic state only multiples of N_b/rev survive.
+
+Harmonics the N/rev loads need (:func:`min_harmonics_for_nbrev`): summing the blades
+keeps, of one blade's rotating-frame root loads, the ``N_b``/rev vertical shear and
+torque (hub ``Fz``, ``Mz``) and the ``N_b - 1`` and ``N_b + 1``/rev in-plane shears and
+bending moments (hub ``Fx, Fy, Mx, My``: the rotation by ``psi_m`` shifts a harmonic by
+one).  The inertial root loads are linear in the blade accelerations, so the
+``(N_b + 1)``/rev root load needs the blade response carried to ``N_b + 1`` harmonics;
+products of lower harmonics (aerodynamic and centrifugal terms) reach these orders only
+in part.  Hence ``harmonics >= N_b + 1``.  Checked on the 4-bladed BO105 at mu = 0.25
+against 10 harmonics: 1 harmonic gives exactly 0 for every N/rev load, 2 give 0 for
+``Fz`` and ``Mz`` and ``Mx`` 5 times too large, 3 give ``Fz`` 26 % high and ``Mz`` 40 %
+low, 4 give ``Mx`` 14 % high, 5 agree within 0.5 %.
 """
 
 from __future__ import annotations
@@ -21,6 +33,23 @@ from ..solvers.fourier import harmonics
 
 LOAD_NAMES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 LOAD_UNITS = ("N", "N", "N", "N m", "N m", "N m")
+
+
+def min_harmonics_for_nbrev(n_blades: int) -> int:
+    """Return the fewest blade-response harmonics that carry the N/rev hub loads, ``N_b + 1``."""
+    return int(n_blades) + 1
+
+
+def nbrev_unavailable(harmonics: int, n_blades: int) -> str | None:
+    """Say why ``harmonics`` cannot give the ``n_blades``/rev hub loads (``None``: they can)."""
+    need = min_harmonics_for_nbrev(n_blades)
+    if harmonics >= need:
+        return None
+    return (
+        f"{n_blades}/rev hub loads need at least {need} harmonics of the blade response "
+        f"(blades + 1) on a {n_blades}-bladed rotor, got {harmonics}: fewer give them zero "
+        "or wrong"
+    )
 
 
 def to_hub(root, psi, root_offset):
@@ -54,11 +83,14 @@ class HubLoads:
     loads : (n, 6) array
         ``Fx, Fy, Fz`` (N), ``Mx, My, Mz`` (N m) in the hub frame.
     n_blades : int
+    unavailable : str or None
+        Why the N/rev content is not carried (too few harmonics), or ``None``.
     """
 
     psi: np.ndarray
     loads: np.ndarray
     n_blades: int
+    unavailable: str | None = None
 
     def harmonic(self, k: int):
         """Cosine and sine amplitudes ``(a_k, b_k)`` of each load at ``k``/rev, (2, 6)."""
@@ -71,7 +103,16 @@ class HubLoads:
         return np.hypot(a, b)
 
     def nbrev(self) -> dict:
-        """N/rev amplitudes: each load, and the in-plane / out-of-plane summaries."""
+        """Return the N/rev amplitudes: each load, and the in-plane / out-of-plane summaries.
+
+        Raises
+        ------
+        ValueError
+            When the response's harmonics cannot carry them (``unavailable``): a zero
+            would otherwise pass for a small load.
+        """
+        if self.unavailable is not None:
+            raise ValueError(self.unavailable)
         amp = self.amplitude(self.n_blades)
         out = {name: float(v) for name, v in zip(LOAD_NAMES, amp, strict=True)}
         out["in_plane_force"] = float(np.hypot(amp[0], amp[1]))

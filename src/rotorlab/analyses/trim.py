@@ -17,6 +17,7 @@ moments nearly has.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -32,7 +33,7 @@ from ..operating_point import OperatingPoint
 from ..solvers.fourier import FourierBasis, harmonics
 from ..solvers.harmonic_balance import ExtraEquations, HarmonicBalanceResult, solve_harmonic_balance
 from ..structure.beam import StructureSettings
-from .hubloads import HubLoads, hub_loads_from_root, mean_hub_loads, to_hub
+from .hubloads import HubLoads, hub_loads_from_root, mean_hub_loads, nbrev_unavailable, to_hub
 from .modes import rotating_modes
 
 #: Largest change of each trim unknown in one Newton step (rad, or inflow ratio): keeps a
@@ -93,7 +94,8 @@ class TrimResult:
     hub_mean : (6,) array
         Steady hub loads ``Fx, Fy, Fz`` (N), ``Mx, My, Mz`` (N m).
     hub : HubLoads
-        Hub loads over a revolution (N/rev content).
+        Hub loads over a revolution (N/rev content; with fewer than ``N_b + 1`` harmonics
+        ``hub.unavailable`` says why there is none and ``to_dict`` gives ``null``).
     root_coefficients : (2K+1, 6) array
         Fourier coefficients of one blade's root loads.
     wall_time_s : float
@@ -166,8 +168,9 @@ class TrimResult:
             "collocation_points": self.hb.basis.n_points,
             "wall_time_s": self.wall_time_s,
             "tip_deflection": {k: np.asarray(v).tolist() for k, v in tip.items()},
-            "hub_loads_nbrev": {k: v for k, v in self.hub.nbrev().items()},
+            "hub_loads_nbrev": None if self.hub.unavailable else self.hub.nbrev(),
             "hub_loads_nbrev_units": "forces N, moments N m (amplitudes)",
+            "hub_loads_nbrev_unavailable": self.hub.unavailable,
         }
 
 
@@ -355,6 +358,7 @@ def trim(
     n_root = min(2 * settings.harmonics, basis.n_points // 2 - 1)
     root_coef = harmonics(root, n_root, axis=0)
     hub = hub_loads_from_root(root_coef, model.beam.root, Nb)
+    hub = dataclasses.replace(hub, unavailable=nbrev_unavailable(settings.harmonics, Nb))
     controls = op.controls
     return TrimResult(
         model=model,

@@ -132,6 +132,51 @@ def load_study(name_or_path: str | Path) -> tuple[StudyDefinition, Path]:
             [Problem("", _MISSING, f"cannot read study: {exc}", str(path))]
         ) from None
     try:
-        return StudyDefinition.model_validate(raw), path.parent
+        study = StudyDefinition.model_validate(raw)
     except ValidationError as exc:
         raise DefinitionError(_problems_from_validation(exc, str(path))) from None
+    if study.kind == "forward-flight":
+        problems = harmonics_problems(
+            study.numerics.harmonics, study.rotors, path.parent, "numerics.harmonics", str(path)
+        )
+        if problems:
+            raise DefinitionError(problems)
+    return study, path.parent
+
+
+def harmonics_problems(harmonics, rotors, base_dir, field, source) -> list[Problem]:
+    """Check that ``harmonics`` carry the N/rev hub loads of every rotor (blades + 1).
+
+    Fewer harmonics give N/rev hub loads that are exactly zero or wrong
+    (:func:`rotorlab.analyses.hubloads.min_harmonics_for_nbrev`), and a zero would pass a
+    load limit.  ``rotors`` are names or files relative to ``base_dir``, or ``(label,
+    blade count)`` pairs; one that does not load is left to the run to report.
+    """
+    from ..analyses.hubloads import min_harmonics_for_nbrev
+    from .loader import load_rotor
+
+    problems = []
+    for rotor in rotors:
+        if isinstance(rotor, tuple):
+            label, n_blades = rotor
+        else:
+            try:
+                label, n_blades = (
+                    rotor,
+                    load_rotor(rotor, relative_to=base_dir).rotor.number_of_blades,
+                )
+            except DefinitionError:
+                continue
+        need = min_harmonics_for_nbrev(n_blades)
+        if harmonics < need:
+            problems.append(
+                Problem(
+                    field,
+                    harmonics,
+                    f"rotor {label} has {n_blades} blades: its {n_blades}/rev hub loads need "
+                    f"at least {need} harmonics (blades + 1); fewer give loads that are zero "
+                    "or wrong",
+                    source,
+                )
+            )
+    return problems

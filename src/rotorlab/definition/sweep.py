@@ -216,6 +216,25 @@ def load_sweep(path: str | Path) -> tuple[SweepDefinition, Path]:
             [Problem("", _MISSING, f"cannot read sweep: {exc}", str(p))]
         ) from None
     try:
-        return SweepDefinition.model_validate(raw), p.parent
+        sweep = SweepDefinition.model_validate(raw)
     except ValidationError as exc:
         raise DefinitionError(_problems_from_validation(exc, str(p))) from None
+    problems = _harmonics_problems(sweep, p.parent, str(p))
+    if problems:
+        raise DefinitionError(problems)
+    return sweep, p.parent
+
+
+def _harmonics_problems(sweep: SweepDefinition, base_dir: Path, source: str) -> list[Problem]:
+    """Check ``harmonics`` against every blade count a trimmed case can have (blades + 1)."""
+    from .study import harmonics_problems
+
+    if not {"trim", "seed_claims"} & set(sweep.analyses):
+        return []
+    rotors: list = [sweep.rotor] + ([sweep.reference_rotor] if sweep.reference_rotor else [])
+    for par in sweep.parameters:
+        if "rotor.number_of_blades" in [par.path.split("@")[0], *par.also]:
+            counts = par.values if par.values is not None else par.range
+            # The largest swept blade count needs the most harmonics.
+            rotors.append((f"{sweep.rotor} ({par.path} = {max(counts):g})", int(max(counts))))
+    return harmonics_problems(sweep.harmonics, rotors, base_dir, "harmonics", source)

@@ -126,6 +126,8 @@ def trim_plots(result, folder) -> list[Path]:
     plt.close(fig)
 
     nb = d["hub_loads_nbrev"]
+    if nb is None:  # too few harmonics: no figure rather than bars of zero
+        return paths
     n = result.model.n_blades
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(8, 3.8), constrained_layout=True)
     a1.bar(["Fx", "Fy", "Fz"], [nb["Fx"], nb["Fy"], nb["Fz"]], color="tab:blue")

@@ -102,10 +102,15 @@ def format_trim(res) -> str:
         f"torque {m['torque_Mz']:.1f} N m",
         f"  tip           flap w {min(tip['w_m']):+.4f} .. {max(tip['w_m']):+.4f} m   lag v {min(tip['v_m']):+.4f} .. "
         f"{max(tip['v_m']):+.4f} m   twist {min(tip['phi_deg']):+.3f} .. {max(tip['phi_deg']):+.3f} deg",
-        f"  {n}/rev hub    Fx {nb['Fx']:.1f}  Fy {nb['Fy']:.1f}  Fz {nb['Fz']:.1f} N   "
-        f"Mx {nb['Mx']:.1f}  My {nb['My']:.1f}  Mz {nb['Mz']:.1f} N m",
-        f"                in-plane force {nb['in_plane_force']:.1f} N, out-of-plane force {nb['out_of_plane_force']:.1f} N",
     ]
+    if nb is None:
+        lines.append(f"  {n}/rev hub    not available: {d['hub_loads_nbrev_unavailable']}")
+    else:
+        lines += [
+            f"  {n}/rev hub    Fx {nb['Fx']:.1f}  Fy {nb['Fy']:.1f}  Fz {nb['Fz']:.1f} N   "
+            f"Mx {nb['Mx']:.1f}  My {nb['My']:.1f}  Mz {nb['Mz']:.1f} N m",
+            f"                in-plane force {nb['in_plane_force']:.1f} N, out-of-plane force {nb['out_of_plane_force']:.1f} N",
+        ]
     return "\n".join(lines)
 
 
