@@ -95,10 +95,9 @@ def _fail(message: str) -> NoReturn:
     raise SystemExit(2)
 
 
-def _print_warnings(warnings) -> None:
-    """Print each model-validity warning of a result to stderr."""
-    for w in warnings:
-        print(f"warning: {w}", file=sys.stderr)
+def _with_warnings(text: str, warnings) -> str:
+    """Append a result's model-validity warnings to its text output."""
+    return "\n".join([text, *(f"warning: {w}" for w in warnings)])
 
 
 _EPILOG = """\
@@ -668,7 +667,10 @@ def _cmd_modes(args) -> int:
         about_static=args.static,
         n_modes=args.n_modes,
     )
-    print(json.dumps(res.to_dict(), indent=2) if args.json else format_modes(res))
+    if args.json:
+        print(json.dumps(res.to_dict(), indent=2))
+    else:
+        print(_with_warnings(format_modes(res), res.warnings()))
     return 0
 
 
@@ -774,7 +776,7 @@ def _cmd_trim(args) -> int:
     if args.json:
         print(json.dumps(res.to_dict(), indent=2))
     else:
-        print(format_trim(tr))
+        print(_with_warnings(format_trim(tr), tr.warnings()))
         if tr is not res:
             print(format_free_wake(res))
     if tr.hub.unavailable:
@@ -830,7 +832,7 @@ def _cmd_stability(args) -> int:
     target = WindTunnelTrim(
         thrust=args.thrust, roll_moment=args.roll_moment, pitch_moment=args.pitch_moment
     )
-    results = []
+    results, warnings = [], []
     for i, (mu, tilt) in enumerate(zip(mus, tilts, strict=True)):
         flight = flight_condition(mu, tilt)
         print(f"  [{i + 1}/{len(mus)}] mu = {mu:.3f}: trimming ...", file=sys.stderr, flush=True)
@@ -842,11 +844,17 @@ def _cmd_stability(args) -> int:
             flush=True,
         )
         results.append(stability(tr, args.method, dynamic_inflow=dynamic))
+        warnings.append(tr.warnings())
     if args.json:
-        out = [r.to_dict() for r in results]
+        out = [{**r.to_dict(), "warnings": w} for r, w in zip(results, warnings, strict=True)]
         print(json.dumps(out[0] if len(out) == 1 else out, indent=2))
     else:
-        print("\n\n".join(format_stability(r, args.n_modes, args.max_frequency) for r in results))
+        print(
+            "\n\n".join(
+                _with_warnings(format_stability(r, args.n_modes, args.max_frequency), w)
+                for r, w in zip(results, warnings, strict=True)
+            )
+        )
     if args.plot:
         print(
             f"wrote {stability_plot(results, args.plot, max_frequency=args.max_frequency)}",
@@ -886,7 +894,16 @@ def _cmd_morph(args) -> int:
         if not raw["point_masses"]:
             _fail(f"--tip-mass: rotor {rotor.name} has no point mass")
         max(raw["point_masses"], key=lambda p: p["position"])["mass"] = args.tip_mass
-    rotor = rotor_from_dict(raw, source="command-line overrides")
+    try:
+        rotor = rotor_from_dict(raw, source="command-line overrides")
+    except DefinitionError as exc:
+        # Name the option that set the field (the schema's plausibility bounds apply).
+        options = {"sma_actuators": "--sma-force/--sma-ribbons", "point_masses": "--tip-mass",
+                   "mrf_zones": "--mrf-factor"}  # fmt: skip
+        _fail("\n".join(
+            f"{options.get(p.path.split('[')[0], 'rotor')}: {p.value!r} for {p.path}: {p.message}"
+            for p in exc.problems
+        ))  # fmt: skip
     if args.stability and args.thrust is None:
         _fail("--stability needs --thrust (the blade is trimmed in hover first)")
     if args.thrust is not None and not args.thrust > 0:
@@ -897,7 +914,10 @@ def _cmd_morph(args) -> int:
         flush=True,
     )
     res = morph(rotor, thrust=args.thrust, structure=_settings(args), with_stability=args.stability)
-    print(json.dumps(res.to_dict(), indent=2) if args.json else format_morph(res))
+    if args.json:
+        print(json.dumps(res.to_dict(), indent=2))
+    else:
+        print(_with_warnings(format_morph(res), res.warnings))
     if args.plot:
         folder = Path(args.plot)
         folder.mkdir(parents=True, exist_ok=True)

@@ -151,3 +151,101 @@ def test_sweep_with_too_few_harmonics_is_refused_before_any_case(tmp_path, capsy
     assert code == 2
     assert "harmonics" in err and "got 2" in err and "4 blades" in err and "at least 5" in err
     assert not store.exists()
+
+
+# --- absurd rotors: plausibility bounds and the conditioning of the blade matrices -------
+
+
+def _rotor_file(tmp_path, name, body, extends="bo105-smart"):
+    path = tmp_path / f"{name}.toml"
+    path.write_text(f'extends = "{extends}"\nname = "{name}"\n{body}')
+    return str(path)
+
+
+@pytest.mark.parametrize(
+    ("body", "field"),
+    [
+        ("[blade]\nflap_stiffness = [1e300, 1e300, 1e300, 1e300]\n", "blade.flap_stiffness"),
+        ('[[point_masses]]\nname = "M"\nmass = 1e9\n', "mass"),
+        ('[[sma_actuators]]\nname = "sma"\nforce = 1e6\n', "force"),
+    ],
+)
+def test_absurd_rotor_values_are_refused_by_the_schema(tmp_path, capsys, body, field):
+    rotor = _rotor_file(tmp_path, "absurd", body)
+    code, err, out = _exit_and_err(["modes", rotor], capsys)
+    assert code == 2 and field in err and out == ""
+
+
+def test_absurd_hinge_spring_is_refused(tmp_path, capsys):
+    rotor = _rotor_file(tmp_path, "spring", "[rotor.root]\nflap_spring = 1e30\n",
+                        extends="articulated-example")  # fmt: skip
+    code, err, _ = _exit_and_err(["modes", rotor], capsys)
+    assert code == 2 and "rotor.root.flap_spring" in err
+
+
+def test_ill_conditioned_blade_matrices_are_refused_not_solved():
+    # The blade-mode basis keeps the matrices well conditioned for any values inside the
+    # schema's bounds; past them (built here without validation, as the analyses' API
+    # allows) a 1e9 kg tip mass or a 1e300 flap stiffness is refused, not solved.
+    from rotorlab.analyses.modes import MAX_CONDITION, check_matrices, rotating_modes
+    from rotorlab.definition import load_rotor
+    from rotorlab.errors import DefinitionError
+
+    smart = load_rotor("bo105-smart")
+    heavy = smart.model_copy(
+        update={"point_masses": [p.model_copy(update={"mass": 1e9}) for p in smart.point_masses]}
+    )
+    with pytest.raises(DefinitionError, match=r"mass matrix\): got .*condition number"):
+        rotating_modes(heavy)
+    stiff = smart.model_copy(
+        update={"blade": smart.blade.model_copy(
+            update={"flap_stiffness": [1e300] * len(smart.blade.stations)})}
+    )  # fmt: skip
+    with pytest.raises(DefinitionError, match=r"stiffness matrix\)"):
+        rotating_modes(stiff)
+    with pytest.raises(DefinitionError, match="mass matrix"):
+        check_matrices([[1.0, 0.0], [0.0, 10 * MAX_CONDITION]], [[1.0, 0.0], [0.0, 1.0]], 1.0)
+    with pytest.raises(DefinitionError, match="non-finite"):
+        check_matrices([[1.0]], [[float("inf")]], 1.0)
+    # A free hinge at zero speed has a singular stiffness: a rigid mode, not an error.
+    assert rotating_modes(load_rotor("articulated-example"), omega=0.0).modes
+
+
+# --- results beyond moderate deflections say so ------------------------------------------
+
+
+def test_morph_beyond_moderate_deflections_warns_in_text_and_json(capsys):
+    argv = ["morph", "bo105-smart", "--sma-force", "1e5", "--mrf-factor", "0.01"]
+    assert main([*argv, "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert any("flap slope" in w and "exceeds 15 deg" in w for w in data["warnings"])
+    assert main(argv) == 0
+    assert "warning: actuated equilibrium: flap slope" in capsys.readouterr().out
+    # The seed's own configuration stays inside the range: no warning.
+    assert main(["morph", "bo105-smart", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["warnings"] == []
+
+
+def test_morph_absurd_sma_force_names_the_option(capsys):
+    code, err, out = _exit_and_err(["morph", "bo105-smart", "--sma-force", "1e6"], capsys)
+    assert code == 2 and "--sma-force" in err and "100000" in err and out == ""
+
+
+def test_deflection_warnings_bound():
+    import numpy as np
+
+    from rotorlab.analyses.validity import MAX_SLOPE_DEG, deflection_warnings
+    from rotorlab.definition import load_rotor
+    from rotorlab.structure.beam import build_beam
+
+    beam = build_beam(load_rotor("bo105-smart"))
+    q = np.zeros(beam.n_dof)
+    q[beam.slices["torsion"].start] = 1.0  # first torsion shape: about 1 rad at the tip
+    assert MAX_SLOPE_DEG == 15.0
+    assert any("elastic twist" in w for w in deflection_warnings(beam, q))
+    assert deflection_warnings(beam, 0.01 * q) == []
+
+
+def test_trim_json_carries_warnings(capsys):
+    assert main([*TRIM, "--thrust", "25000", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["warnings"] == []

@@ -15,6 +15,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..definition import RotorDefinition
+from ..errors import _MISSING, DefinitionError, Problem
 from ..solvers.eigen import quadratic_eigen
 from ..solvers.newton import newton
 from ..structure.beam import BeamModel, StructureSettings, build_beam
@@ -101,6 +102,14 @@ class ModesResult:
         """Frequencies (per rev) of all modes, or of one label, in ascending order."""
         return np.array([m.frequency_per_rev for m in self.modes if label in (None, m.label)])
 
+    def warnings(self) -> list[str]:
+        """Return where the static equilibrium leaves the moderate-deflection range."""
+        from .validity import deflection_warnings
+
+        if not np.any(self.static_q) or self.beam is None:
+            return []
+        return deflection_warnings(self.beam, self.static_q, "static equilibrium")
+
     def to_dict(self) -> dict:
         """JSON-ready summary (units in the names)."""
         return {
@@ -115,6 +124,7 @@ class ModesResult:
                 "n_torsion": self.settings.n_torsion,
                 "shape_functions": self.settings.shape_functions,
             },
+            "warnings": self.warnings(),
             "modes": [
                 {
                     "label": m.label,
@@ -127,6 +137,50 @@ class ModesResult:
                 for m in self.modes
             ],
         }
+
+
+#: Largest condition number of the assembled mass or stiffness matrix.  The bundled rotors
+#: stay below 1e6; past 1e10 the lowest eigenvalues keep fewer than about six of double
+#: precision's sixteen digits, and in practice such a matrix comes from a property many
+#: orders of magnitude out of proportion (a 1e9 kg point mass gives 3e11, a flap
+#: stiffness 1e6 times too large 8e9, a 1e30 N m/rad hinge spring 3e25).
+MAX_CONDITION = 1e10
+
+
+def check_matrices(M, K, omega: float, source: str = "<memory>") -> None:
+    """Refuse mass and stiffness matrices that are non-finite or too ill-conditioned.
+
+    The stiffness is checked as ``K + omega^2 M`` (``omega`` the nominal speed): a free
+    hinge leaves ``K`` singular at zero speed, as it should, and the shift keeps that
+    rigid mode from counting as ill-conditioning.
+
+    Raises
+    ------
+    DefinitionError
+        Naming the matrix, its condition number and the bound ``MAX_CONDITION``.
+    """
+    problems = []
+    M, K = np.asarray(M, float), np.asarray(K, float)
+    for name, A in (("mass", M), ("stiffness", K + omega**2 * M)):
+        if not np.all(np.isfinite(A)):
+            problems.append(Problem(f"blade ({name} matrix)", _MISSING,
+                                    "has non-finite entries: a property overflows", source))  # fmt: skip
+            continue
+        w = np.abs(np.linalg.eigvalsh(0.5 * (A + A.T)))
+        cond = w.max() / w.min() if w.min() > 0 else np.inf
+        if not cond <= MAX_CONDITION:
+            problems.append(
+                Problem(
+                    f"blade ({name} matrix)",
+                    float(cond),
+                    f"condition number above {MAX_CONDITION:.0e}: a blade property, point "
+                    "mass or root spring is out of proportion to the rest by many orders of "
+                    "magnitude, and the frequencies would be meaningless",
+                    source,
+                )
+            )
+    if problems:
+        raise DefinitionError(problems)
 
 
 def linear_matrices(beam: BeamModel, q0=None, theta_c=0.0, omega=None):
@@ -182,14 +236,25 @@ def rotating_modes(
         Linearize about the nonlinear static equilibrium instead of the undeformed blade.
     n_modes : int, optional
         Keep only the lowest ``n_modes``.
+
+    Raises
+    ------
+    DefinitionError
+        The assembled matrices are non-finite or ill-conditioned (:func:`check_matrices`).
     """
     beam = rotor if isinstance(rotor, BeamModel) else build_beam(rotor, settings)
     om = beam.omega if omega is None else float(omega)
     q0 = static_equilibrium(beam, theta_c, om).x if about_static else np.zeros(beam.n_dof)
     M, C, K = linear_matrices(beam, q0, theta_c, om)
+    check_matrices(M, K, beam.omega, beam.rotor.name)
     with single_blas_thread():  # a few dozen dofs: threads only contend
         eig = quadratic_eigen(M, C, K)
     lam, vec = eig.eigenvalues, eig.vectors
+    if not np.all(np.isfinite(lam)):
+        raise DefinitionError(
+            [Problem("blade (eigenvalues)", _MISSING, "non-finite frequencies: the blade "
+                     "matrices are singular or overflow", beam.rotor.name)]
+        )  # fmt: skip
     if n_modes is not None:
         lam, vec = lam[:n_modes], vec[:, :n_modes]
     fractions = energy_fractions(beam, M, vec)

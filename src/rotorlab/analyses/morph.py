@@ -25,6 +25,7 @@ from ..errors import ConvergenceError
 from ..structure.beam import BeamModel, StructureSettings, build_beam
 from .modes import static_equilibrium
 from .trim import TrimSettings, trim
+from .validity import deflection_warnings
 
 #: Mean tip slope change the seed's references ask for, deg.
 REQUIREMENT_DEG = 5.0
@@ -58,6 +59,7 @@ class Equilibrium:
     thrust_N: float | None
     iterations: int
     trim: object = field(default=None, repr=False)
+    beam: object = field(default=None, repr=False)
 
     def mean_tip_slope_deg(self, radius: float) -> float:
         """Mean flap slope between 0.9 R and the tip (deg)."""
@@ -76,6 +78,7 @@ class MorphResult:
     wall_time_s: float
     zones: list
     stability: object = None
+    warnings: list = field(default_factory=list)
 
     @property
     def requirement_fraction(self) -> float:
@@ -105,6 +108,7 @@ class MorphResult:
             },
             "device_zones_m": self.zones,
             "wall_time_s": self.wall_time_s,
+            "warnings": list(self.warnings),
         }
         if self.stability is not None:
             out["stability"] = self.stability.to_dict()
@@ -198,6 +202,7 @@ def _equilibrium(rotor, beam, q, collective_deg, thrust, nit, n_points, tr=None)
         thrust_N=thrust,
         iterations=nit,
         trim=tr,
+        beam=beam,
     )
 
 
@@ -250,4 +255,8 @@ def morph(
         wall_time_s=time.perf_counter() - t0,
         zones=zones,
         stability=stab,
+        warnings=[
+            *deflection_warnings(act.beam, act.q, "actuated equilibrium"),
+            *deflection_warnings(ref.beam, ref.q, "non-actuated equilibrium"),
+        ],
     )

@@ -171,7 +171,16 @@ class TrimResult:
             "hub_loads_nbrev": None if self.hub.unavailable else self.hub.nbrev(),
             "hub_loads_nbrev_units": "forces N, moments N m (amplitudes)",
             "hub_loads_nbrev_unavailable": self.hub.unavailable,
+            "warnings": self.warnings(),
         }
+
+    def warnings(self) -> list[str]:
+        """Return where the response leaves the model's validity range (``analyses.validity``)."""
+        from .validity import deflection_warnings
+
+        psi = np.linspace(0, 2 * np.pi, 37)
+        q, _, _ = self.hb.samples(self.model.omega, psi)
+        return deflection_warnings(self.model.beam, q, "trimmed response")
 
 
 def flight_condition(advance_ratio, shaft_tilt_deg=0.0) -> FlightCondition:

@@ -34,6 +34,10 @@ _ARRAY_FIELDS = (
 )
 
 
+#: Bending and torsional stiffness, N m^2: positive, at most 1e16 (plausibility).
+Stiffness = Annotated[float, Field(gt=0, le=1e16, allow_inf_nan=False)]
+
+
 class BladeTable(DefinitionModel):
     """Spanwise blade properties (Hodges & Dowell, NASA TN D-7818, notation in brackets).
 
@@ -46,9 +50,14 @@ class BladeTable(DefinitionModel):
     interpolation : {"linear", "piecewise-constant"}
         How properties vary between stations.
     mass_per_length : list of float
-        ``m`` (the seed's ``mu``), kg/m, > 0.
+        ``m`` (the seed's ``mu``), kg/m, in (0, 1e4]: the bound is a plausibility limit
+        (a solid steel bar 1 m across is 6e3 kg/m; rotor blades are 1-100 kg/m).
     flap_stiffness, lag_stiffness, torsional_stiffness : list of float
-        ``EI_y``, ``EI_z``, ``GJ``, N m^2, > 0.
+        ``EI_y``, ``EI_z``, ``GJ``, N m^2, in (0, 1e16]: a plausibility limit (rotor
+        blades are 1e3-1e7 N m^2; values up to 1e14 make a blade rigid for a check
+        against rigid-blade theory).  Within the bounds, properties out of proportion
+        with each other are caught by the conditioning check of the assembled matrices
+        (``analyses.modes.check_matrices``).
     mass_radius_gyration_flap, mass_radius_gyration_lag : list of float, optional
         ``k_m1``, ``k_m2``, m, >= 0.  Give both, or give ``torsional_inertia`` instead.
     torsional_inertia : list of float, optional
@@ -71,10 +80,10 @@ class BladeTable(DefinitionModel):
 
     stations: Annotated[list[Finite], Field(min_length=2)]
     interpolation: Literal["linear", "piecewise-constant"] = "linear"
-    mass_per_length: list[Positive]
-    flap_stiffness: list[Positive]
-    lag_stiffness: list[Positive]
-    torsional_stiffness: list[Positive]
+    mass_per_length: list[Annotated[float, Field(gt=0, le=1e4, allow_inf_nan=False)]]
+    flap_stiffness: list[Stiffness]
+    lag_stiffness: list[Stiffness]
+    torsional_stiffness: list[Stiffness]
     mass_radius_gyration_flap: list[NonNegative] | None = None
     mass_radius_gyration_lag: list[NonNegative] | None = None
     torsional_inertia: list[Positive] | None = None

@@ -11,7 +11,7 @@ from typing import Annotated
 
 from pydantic import Field, model_validator
 
-from .base import DefinitionModel, Finite, Fraction01, Name, NonNegative, Positive
+from .base import DefinitionModel, Finite, Fraction01, Name, Positive
 
 #: Force of one SMA ribbon, N: the seed paper's 13 ribbons = 6500 N, 30 = 15 kN.
 SMA_FORCE_PER_RIBBON_N = 500.0
@@ -27,7 +27,8 @@ class PointMass(DefinitionModel):
     position : float
         Radial position ``x_k`` (file's radial basis).
     mass : float
-        ``m_k``, kg, > 0.
+        ``m_k``, kg, in (0, 1e4]: the bound is a plausibility limit (heavier than any
+        rotor blade built; the bundled rotors' point masses are 0.25-1.5 kg).
     chordwise_offset : float
         Offset ahead of the elastic axis, m.
     vertical_offset : float
@@ -37,7 +38,7 @@ class PointMass(DefinitionModel):
 
     name: Name
     position: Finite
-    mass: Positive
+    mass: Annotated[float, Field(gt=0, le=1e4, allow_inf_nan=False)]
     chordwise_offset: Finite = 0.0
     vertical_offset: Finite = 0.0
 
@@ -83,7 +84,8 @@ class SMAActuator(DefinitionModel):
     start, end : float
         Radial anchor points (file's radial basis), ``start < end``.
     force : float, optional
-        Tie-rod tension when active, N.
+        Tie-rod tension when active, N, in [0, 1e5]: the bound is a plausibility limit
+        (200 of the seed's 500 N ribbons; the seed uses 13-30).
     ribbons : int, optional
         Number of ribbons; the force is ``ribbons * force_per_ribbon``.
     force_per_ribbon : float
@@ -98,7 +100,7 @@ class SMAActuator(DefinitionModel):
     name: Name
     start: Finite
     end: Finite
-    force: NonNegative | None = None
+    force: Annotated[float, Field(ge=0, le=1e5, allow_inf_nan=False)] | None = None
     ribbons: Annotated[int, Field(ge=0, le=1000)] | None = None
     force_per_ribbon: Positive = SMA_FORCE_PER_RIBBON_N
     offset: Finite

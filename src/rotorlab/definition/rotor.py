@@ -102,7 +102,9 @@ class HingeRoot(DefinitionModel):
         Radial position of the lag hinge, at or outboard of ``offset`` and below the
         tip; default ``offset`` (coincident hinges).
     flap_spring, lag_spring : float
-        Hinge spring stiffness ``K_beta``, ``K_zeta``, N m/rad (default 0: a free hinge).
+        Hinge spring stiffness ``K_beta``, ``K_zeta``, N m/rad, in [0, 1e10] (default 0:
+        a free hinge).  The bound is a plausibility limit: 1e10 already acts as a clamp
+        (use ``kind = "cantilever"`` for one); hingeless hubs are 1e4-1e7.
     lag_damper : float
         ``C_zeta``, N m s/rad, >= 0: linear viscous lag damper, moment ``-C_zeta zeta_dot``
         about the lag hinge (default 0).
@@ -120,8 +122,8 @@ class HingeRoot(DefinitionModel):
     kind: Literal["hinge"]
     offset: NonNegative = 0.0
     lag_offset: NonNegative | None = None
-    flap_spring: NonNegative = 0.0
-    lag_spring: NonNegative = 0.0
+    flap_spring: Annotated[float, Field(ge=0, le=1e10, allow_inf_nan=False)] = 0.0
+    lag_spring: Annotated[float, Field(ge=0, le=1e10, allow_inf_nan=False)] = 0.0
     lag_damper: NonNegative = 0.0
     elastomeric_damper: ElastomericDamper | None = None
     pitch_link_stiffness: Positive | None = None
