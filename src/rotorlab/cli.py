@@ -304,7 +304,12 @@ def _build_parser() -> argparse.ArgumentParser:
     )
     _add_response_options(p)
     p.add_argument("--json", action="store_true", help="print JSON")
-    p.add_argument("--plot", metavar="FILE", help="damping vs advance ratio and root locus (PNG)")
+    p.add_argument(
+        "--plot",
+        type=_output_file,
+        metavar="FILE",
+        help="damping vs advance ratio and root locus (PNG)",
+    )
     p.set_defaults(func=_cmd_stability)
 
     p = sub.add_parser(

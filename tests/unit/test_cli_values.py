@@ -37,6 +37,7 @@ def _exit_and_err(argv, capsys):
         ([*STAB, "--thrust", "inf"], "--thrust"),
         ([*STAB, "--thrust", "25000", "--max-frequency", "nan"], "--max-frequency"),
         ([*STAB, "--thrust", "25000", "--n-modes", "-3"], "--n-modes"),
+        ([*STAB, "--thrust", "25000", "--plot", "no-such-folder/d.png"], "--plot"),
         (["stability", "bo105-baseline", "--mu", "0.1,nan", "--thrust", "25000"], "--mu"),
         ([*STAB, "--shaft-deg", "inf", "--thrust", "25000"], "--shaft-deg"),
         (["morph", "bo105-smart", "--thrust", "inf"], "--thrust"),
