@@ -120,7 +120,7 @@ def test_a_users_study_has_no_seed_claims(tmp_path):
         'name = "mine"\nkind = "forward-flight"\nrotors = ["bo105-baseline"]\n'
         "[[flights]]\nadvance_ratio = 0.15\nshaft_tilt_deg = 2.0\n"
         "[target]\nthrust = 25000.0\nroll_moment = 10.0\npitch_moment = 10.0\n"
-        "[numerics]\nharmonics = 3\n"
+        "[numerics]\nharmonics = 5\n"
     )
     out = tmp_path / "out"
     assert main(["study", str(path), "-o", str(out), "--workers", "1"]) == 0
@@ -177,7 +177,7 @@ def test_a_case_that_cannot_trim_is_reported_not_fatal(tmp_path):
     text = (
         'name = "unreachable"\nkind = "forward-flight"\nrotors = ["bo105-baseline"]\n'
         "[[flights]]\nadvance_ratio = 0.2\nshaft_tilt_deg = 3.0\n"
-        "[target]\nthrust = 400000.0\n[numerics]\nharmonics = 3\n"
+        "[target]\nthrust = 400000.0\n[numerics]\nharmonics = 5\n"
     )
     path = tmp_path / "s.toml"
     path.write_text(text)

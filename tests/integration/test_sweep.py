@@ -183,7 +183,7 @@ def test_optimizer_improves_on_its_start_within_the_limits(tmp_path):
 
     text = (
         'name = "opt"\nrotor = "bo105-smart"\nanalyses = ["morph", "trim", "stability"]\n'
-        "harmonics = 4\n"
+        "harmonics = 5\n"
         '[[parameters]]\npath = "point_masses.M.vertical_offset"\nrange = [0.0, 0.03]\n'
         "[limits]\nmax_least_damping_per_s = -0.05\nmax_vertical_4rev_N = 200.0\nmax_delta_theta_deg = 0.0\n"
     )
@@ -307,7 +307,7 @@ def test_claims_case_reproduces_the_studys_claims(smoke_study):
 
     sweep = SweepDefinition(
         name="claims-check", rotor="bo105-smart", reference_rotor="bo105-baseline",
-        analyses=["seed_claims"], harmonics=4,
+        analyses=["seed_claims"], harmonics=5,
         parameters=[{"path": "blade.mass_per_length", "values": [1.0], "scale": True,
                      "applies_to": "both"}],
     )  # fmt: skip

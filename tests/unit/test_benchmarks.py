@@ -138,7 +138,7 @@ def test_study_command_benchmark_smoke(tmp_path):
         'rotors = ["bo105-baseline"]\ninflows = ["linear"]\n'
         "[[flights]]\nadvance_ratio = 0.15\nshaft_tilt_deg = 2.0\n"
         "[target]\nthrust = 25000.0\nroll_moment = 10.0\npitch_moment = 10.0\n"
-        "[numerics]\nharmonics = 2\n"
+        "[numerics]\nharmonics = 5\n"
     )
     res = _load("bench_study").command(study, workers=1)
     best = res["best"]["this"]

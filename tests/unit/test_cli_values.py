@@ -86,6 +86,8 @@ def test_nbrev_rule_numerically_the_load_settles_at_blades_plus_one():
     # The rule hubloads.min_harmonics_for_nbrev states, checked where it bites: on the
     # 4-bladed rotor the 4/rev hub loads are 0 with 1 harmonic, still wrong with 4, and
     # settled from 5 on (within 1 % of 8 harmonics).
+    import numpy as np
+
     from rotorlab.analyses.hubloads import hub_loads_from_root, min_harmonics_for_nbrev
     from rotorlab.analyses.trim import TrimSettings, flight_condition, trim
     from rotorlab.definition import load_rotor
@@ -101,8 +103,7 @@ def test_nbrev_rule_numerically_the_load_settles_at_blades_plus_one():
         amp[h] = hub.amplitude(4)
         if h < 5:
             assert tr.hub.unavailable and "at least 5" in tr.hub.unavailable
-            with pytest.raises(ValueError, match="at least 5 harmonics"):
-                tr.hub.nbrev()
+            assert all(np.isnan(v) for v in tr.hub.nbrev().values())  # never a zero
         else:
             assert tr.hub.unavailable is None
     ref = amp[8]

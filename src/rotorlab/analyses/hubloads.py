@@ -105,15 +105,12 @@ class HubLoads:
     def nbrev(self) -> dict:
         """Return the N/rev amplitudes: each load, and the in-plane / out-of-plane summaries.
 
-        Raises
-        ------
-        ValueError
-            When the response's harmonics cannot carry them (``unavailable``): a zero
-            would otherwise pass for a small load.
+        When the response's harmonics cannot carry them (``unavailable``) every value is
+        NaN: a zero would pass for a small load and meet any limit.
         """
-        if self.unavailable is not None:
-            raise ValueError(self.unavailable)
         amp = self.amplitude(self.n_blades)
+        if self.unavailable is not None:
+            amp = np.full_like(amp, np.nan)
         out = {name: float(v) for name, v in zip(LOAD_NAMES, amp, strict=True)}
         out["in_plane_force"] = float(np.hypot(amp[0], amp[1]))
         out["out_of_plane_force"] = float(amp[2])

@@ -226,10 +226,18 @@ def load_sweep(path: str | Path) -> tuple[SweepDefinition, Path]:
 
 
 def _harmonics_problems(sweep: SweepDefinition, base_dir: Path, source: str) -> list[Problem]:
-    """Check ``harmonics`` against every blade count a trimmed case can have (blades + 1)."""
+    """Check ``harmonics`` against every blade count a case with hub loads can have.
+
+    Hub loads are needed by ``seed_claims`` and by ``trim`` unless ``metrics`` leaves out
+    both 4/rev loads (a controls-only sweep may use fewer harmonics).
+    """
     from .study import harmonics_problems
 
-    if not {"trim", "seed_claims"} & set(sweep.analyses):
+    loads = {"vertical_4rev_N", "in_plane_4rev_N"}
+    needs = "seed_claims" in sweep.analyses or (
+        "trim" in sweep.analyses and (sweep.metrics is None or loads & set(sweep.metrics))
+    )
+    if not needs:
         return []
     rotors: list = [sweep.rotor] + ([sweep.reference_rotor] if sweep.reference_rotor else [])
     for par in sweep.parameters:
