@@ -251,3 +251,15 @@ def test_deflection_warnings_bound():
 def test_trim_json_carries_warnings(capsys):
     assert main([*TRIM, "--thrust", "25000", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["warnings"] == []
+
+
+def test_controls_only_sweep_may_use_fewer_harmonics(tmp_path):
+    from rotorlab.definition.sweep import load_sweep
+
+    sweep = tmp_path / "controls.toml"
+    sweep.write_text(
+        'name = "controls"\nrotor = "bo105-smart"\nanalyses = ["trim"]\nharmonics = 2\n'
+        'metrics = ["theta0_deg"]\n'
+        '[[parameters]]\npath = "point_masses.M.mass"\nvalues = [0.5, 1.0]\n'
+    )
+    assert load_sweep(sweep)[0].harmonics == 2
