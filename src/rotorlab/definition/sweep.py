@@ -224,6 +224,31 @@ def load_sweep(path: str | Path, allow_outside: bool = False) -> tuple[SweepDefi
                 resolve_rotor_path(entry, p.parent, allow_outside, field, str(p))
             except DefinitionError as exc:
                 problems += exc.problems
+    if not problems:
+        problems = _harmonics_problems(sweep, p.parent, str(p))
     if problems:
         raise DefinitionError(problems)
     return sweep, p.parent
+
+
+def _harmonics_problems(sweep: SweepDefinition, base_dir: Path, source: str) -> list[Problem]:
+    """Check ``harmonics`` against every blade count a case with hub loads can have.
+
+    Hub loads are needed by ``seed_claims`` and by ``trim`` unless ``metrics`` leaves out
+    both 4/rev loads (a controls-only sweep may use fewer harmonics).
+    """
+    from .study import harmonics_problems
+
+    loads = {"vertical_4rev_N", "in_plane_4rev_N"}
+    needs = "seed_claims" in sweep.analyses or (
+        "trim" in sweep.analyses and (sweep.metrics is None or loads & set(sweep.metrics))
+    )
+    if not needs:
+        return []
+    rotors: list = [sweep.rotor] + ([sweep.reference_rotor] if sweep.reference_rotor else [])
+    for par in sweep.parameters:
+        if "rotor.number_of_blades" in [par.path.split("@")[0], *par.also]:
+            counts = par.values if par.values is not None else par.range
+            # The largest swept blade count needs the most harmonics.
+            rotors.append((f"{sweep.rotor} ({par.path} = {max(counts):g})", int(max(counts))))
+    return harmonics_problems(sweep.harmonics, rotors, base_dir, "harmonics", source)
