@@ -594,7 +594,8 @@ def _cmd_study(args) -> int:
         if args.workers is not None and args.workers < 1:
             print(f"error: --workers must be >= 1, got {args.workers}", file=sys.stderr)
             return 2
-        results = run_study(study, base, workers=args.workers)
+        results = run_study(study, base, workers=args.workers,
+                            allow_outside=args.allow_outside_paths)
     try:
         if args.report_only:
             written = study_output.rewrite_report(results, out, write_outputs)

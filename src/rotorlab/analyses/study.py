@@ -139,7 +139,8 @@ def forward_flight_task(task: dict) -> list[dict]:
     from ..definition.flight import FlightCondition, WindTunnelTrim
 
     return forward_flight_cases(
-        load_rotor(task["rotor"], relative_to=Path(task["base_dir"])),
+        load_rotor(task["rotor"], relative_to=Path(task["base_dir"]),
+                   allow_outside=task.get("allow_outside", False)),
         FlightCondition(**task["flight"]),
         WindTunnelTrim(**task["target"]),
         task["inflows"],
@@ -219,7 +220,8 @@ def hover_morphing_task(task: dict) -> list[dict]:
     from .morph import morph
 
     t0 = task["t0"]
-    rotor = load_rotor(task["rotor"], relative_to=Path(task["base_dir"]))
+    rotor = load_rotor(task["rotor"], relative_to=Path(task["base_dir"]),
+                       allow_outside=task.get("allow_outside", False))
     _say(f"{rotor.name}: hover morphing at {task['thrust']:.0f} N ...", t0)
     t = time.perf_counter()
     try:
@@ -319,7 +321,8 @@ def _stop_pool(pool: ProcessPoolExecutor) -> None:
                 p.kill()
 
 
-def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None) -> dict:
+def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None,
+              allow_outside: bool = False) -> dict:  # fmt: skip
     """Run every case of ``study``; return the ``results.json`` dict.
 
     Parameters
@@ -328,13 +331,18 @@ def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None
         Folder the study's rotor files resolve in.
     workers : int, optional
         Worker processes (default ``os.cpu_count()``; 1 runs in this process).
+    allow_outside : bool
+        The rotors' own ``extends`` and C81 paths may leave their folders (the study
+        file's entries were checked by ``load_study`` with the same flag).
 
     Ctrl-C, SIGTERM or a dead worker stop the study early: the finished cases are
     returned with ``interrupted`` true and ``interrupted_by`` saying why.
     """
     t0 = time.perf_counter()
-    common = {"base_dir": str(base_dir), "t0": t0}
-    rotors = [rotor_properties(load_rotor(r, relative_to=Path(base_dir))) for r in study.rotors]
+    common = {"base_dir": str(base_dir), "t0": t0, "allow_outside": allow_outside}
+    rotors = [rotor_properties(load_rotor(r, relative_to=Path(base_dir),
+                                          allow_outside=allow_outside))
+              for r in study.rotors]  # fmt: skip
     if study.kind == "forward-flight":
         fn = forward_flight_task
         tasks = [
