@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 from pathlib import Path
 from typing import NoReturn
@@ -19,10 +20,17 @@ from .errors import ConvergenceError, DefinitionError
 # Option types: argparse names the option in its message ("argument --thrust: ...") and
 # exits with status 2 before any work, so a bad value never reaches an analysis.
 def _number(text: str) -> float:
+    from .definition.base import MAX_MAGNITUDE
+
     try:
-        return float(text)
+        value = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
+    if abs(value) > MAX_MAGNITUDE:  # NaN passes here and is refused by the callers
+        raise argparse.ArgumentTypeError(
+            f"must be at most {MAX_MAGNITUDE:g} in magnitude, got {text!r}"
+        )
+    return value
 
 
 def _finite(text: str) -> float:
@@ -70,6 +78,28 @@ def _integer(text: str, low: int) -> int:
 def _positive_int(text: str) -> int:
     """Parse an integer >= 1."""
     return _integer(text, 1)
+
+
+def _int_range(low: int, high: int):
+    """Return a parser of integers in [low, high] (a cost bound: docs/reliability.md)."""
+
+    def parse(text: str) -> int:
+        value = _integer(text, low)
+        if value > high:
+            raise argparse.ArgumentTypeError(f"must be an integer in [{low}, {high}], got {text!r}")
+        return value
+
+    return parse
+
+
+# Upper bounds that keep one command's cost within minutes (the study and sweep files
+# have the same harmonics bound, 24).
+MAX_HARMONICS = 24
+MAX_SHAPE_FUNCTIONS = 40
+MAX_MODES_LISTED = 200
+MAX_SPEED_POINTS = 200
+MAX_WORKERS = 256
+MAX_OPTIMIZER_EVALUATIONS = 1000
 
 
 def _non_negative_int(text: str) -> int:
@@ -183,7 +213,10 @@ def _build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--static", action="store_true", help="linearize about the static equilibrium")
     p.add_argument(
-        "--n-modes", type=_positive_int, default=10, help="how many modes to list (default 10)"
+        "--n-modes",
+        type=_int_range(1, MAX_MODES_LISTED),
+        default=10,
+        help="how many modes to list (default 10)",
     )
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=_cmd_modes)
@@ -207,9 +240,17 @@ def _build_parser() -> argparse.ArgumentParser:
         "--max-fraction", type=_positive, default=1.2, help="highest speed / nominal (default 1.2)"
     )
     p.add_argument(
-        "--points", type=_positive_int, default=25, help="number of rotor speeds (default 25)"
+        "--points",
+        type=_int_range(1, MAX_SPEED_POINTS),
+        default=25,
+        help="number of rotor speeds (default 25)",
     )
-    p.add_argument("--n-modes", type=_positive_int, default=8, help="modes to track (default 8)")
+    p.add_argument(
+        "--n-modes",
+        type=_int_range(1, MAX_MODES_LISTED),
+        default=8,
+        help="modes to track (default 8)",
+    )
     _add_structure_options(p)
     p.add_argument(
         "--json",
@@ -297,7 +338,12 @@ def _build_parser() -> argparse.ArgumentParser:
         help="inflow perturbations: frozen (as the seed) or Pitt-Peters three-state dynamic "
         "inflow (with --method mbc)",
     )
-    p.add_argument("--n-modes", type=_positive_int, default=12, help="modes to print (default 12)")
+    p.add_argument(
+        "--n-modes",
+        type=_int_range(1, MAX_MODES_LISTED),
+        default=12,
+        help="modes to print (default 12)",
+    )
     p.add_argument(
         "--max-frequency",
         type=_positive,
@@ -343,7 +389,7 @@ def _build_parser() -> argparse.ArgumentParser:
     )
     sma.add_argument(
         "--sma-ribbons",
-        type=_positive_int,
+        type=_int_range(1, 1000),
         metavar="K",
         help="activate the first SMA actuator with K ribbons",
     )
@@ -388,7 +434,10 @@ def _build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("-o", "--output", metavar="DIR", help="output folder (default study-NAME)")
     p.add_argument(
-        "--workers", type=_positive_int, metavar="N", help="worker processes (default: the cores)"
+        "--workers",
+        type=_int_range(1, MAX_WORKERS),
+        metavar="N",
+        help="worker processes (default: the cores)",
     )
     p.add_argument(
         "--report-only",
@@ -426,14 +475,17 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--store", metavar="FILE", help="SQLite store (default NAME.sqlite)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="existing Dask scheduler, tcp://...")
     p.add_argument(
-        "--workers", type=_positive_int, metavar="N", help="local workers (default: cores)"
+        "--workers",
+        type=_int_range(1, MAX_WORKERS),
+        metavar="N",
+        help="local workers (default: cores)",
     )
     p.add_argument(
         "--plot", metavar="DIR", help="write feasibility maps, cases.csv and best.csv to DIR"
     )
     p.add_argument(
         "--optimize",
-        type=_positive_int,
+        type=_int_range(1, MAX_OPTIMIZER_EVALUATIONS),
         metavar="N",
         help="then maximize the morphing (COBYLA, N evaluations) within the damping margin "
         "and the 4/rev bound, over the sweep's range parameters",
@@ -594,8 +646,9 @@ def _cmd_study(args) -> int:
         if args.workers is not None and args.workers < 1:
             print(f"error: --workers must be >= 1, got {args.workers}", file=sys.stderr)
             return 2
-        results = run_study(study, base, workers=args.workers,
-                            allow_outside=args.allow_outside_paths)
+        results = run_study(
+            study, base, workers=args.workers, allow_outside=args.allow_outside_paths
+        )
     try:
         if args.report_only:
             written = study_output.rewrite_report(results, out, write_outputs)
@@ -653,7 +706,7 @@ def _add_response_options(p):
     )
     p.add_argument(
         "--harmonics",
-        type=_positive_int,
+        type=_int_range(1, MAX_HARMONICS),
         default=8,
         help="harmonics of the blade response (default 8)",
     )
@@ -703,6 +756,30 @@ def _trimmed(args, rotor, flight, target, progress=None):
     )  # fmt: skip
 
 
+def _flight(mu, shaft_deg):
+    """Build the flight condition; a bad value exits 2 naming ``--mu`` or ``--shaft-deg``."""
+    from .analyses.trim import flight_condition
+
+    try:
+        return flight_condition(mu, shaft_deg)
+    except DefinitionError as exc:
+        names = {"advance_ratio": "--mu", "shaft_tilt_deg": "--shaft-deg"}
+        _fail("; ".join(f"{names.get(p.path, p.path)}: got {p.value!r}: {p.message}"
+                        for p in exc.problems))  # fmt: skip
+
+
+def _target(kind, options: str, **values):
+    """Build a trim target; a bad value exits 2 naming the options that set it."""
+    from pydantic import ValidationError
+
+    try:
+        return kind(**values)
+    except ValidationError as exc:
+        _fail(f"{options}: " + "; ".join(
+            f"{'.'.join(map(str, e['loc']))} = {e.get('input')!r}: {e['msg']}"
+            for e in exc.errors()))  # fmt: skip
+
+
 def _trim_settings(args):
     from .analyses.trim import TrimSettings
 
@@ -715,11 +792,22 @@ def _trim_settings(args):
 def _add_structure_options(p):
     g = p.add_argument_group("discretization")
     g.add_argument(
-        "--n-flap", type=_positive_int, default=8, help="flap shape functions (default 8)"
+        "--n-flap",
+        type=_int_range(1, MAX_SHAPE_FUNCTIONS),
+        default=8,
+        help="flap shape functions (default 8)",
     )
-    g.add_argument("--n-lag", type=_positive_int, default=8, help="lag shape functions (default 8)")
     g.add_argument(
-        "--n-torsion", type=_positive_int, default=5, help="torsion shape functions (default 5)"
+        "--n-lag",
+        type=_int_range(1, MAX_SHAPE_FUNCTIONS),
+        default=8,
+        help="lag shape functions (default 8)",
+    )
+    g.add_argument(
+        "--n-torsion",
+        type=_int_range(1, MAX_SHAPE_FUNCTIONS),
+        default=5,
+        help="torsion shape functions (default 5)",
     )
     g.add_argument(
         "--shape-functions",
@@ -860,24 +948,24 @@ def _cmd_describe(args) -> int:
 
 
 def _cmd_trim(args) -> int:
-    from .analyses.trim import flight_condition
     from .definition import load_rotor
     from .definition.flight import PropulsiveTrim, WindTunnelTrim
     from .results.plots import trim_plots
     from .results.text import format_free_wake, format_trim
 
     rotor = load_rotor(args.rotor, allow_outside=args.allow_outside_paths)
-    flight = flight_condition(args.mu, args.shaft_deg)
+    flight = _flight(args.mu, args.shaft_deg)
     if args.trim == "wind-tunnel":
         if args.thrust is None or not args.thrust > 0:
             _fail("--thrust (N, > 0) is required for a wind-tunnel trim")
-        target = WindTunnelTrim(
-            thrust=args.thrust, roll_moment=args.roll_moment, pitch_moment=args.pitch_moment
-        )
+        target = _target(WindTunnelTrim, "--thrust/--roll-moment/--pitch-moment",
+                         thrust=args.thrust, roll_moment=args.roll_moment,
+                         pitch_moment=args.pitch_moment)  # fmt: skip
     else:
         if args.weight is None or not args.weight > 0 or args.flat_plate_area < 0:
             _fail("a propulsive trim needs --weight (N, > 0) and --flat-plate-area (m^2, >= 0)")
-        target = PropulsiveTrim(weight=args.weight, flat_plate_area=args.flat_plate_area)
+        target = _target(PropulsiveTrim, "--weight/--flat-plate-area", weight=args.weight,
+                         flat_plate_area=args.flat_plate_area)  # fmt: skip
 
     def progress(it, norm):
         print(
@@ -919,7 +1007,6 @@ def _floats(text, name):
 
 def _cmd_stability(args) -> int:
     from .analyses.stability import stability
-    from .analyses.trim import flight_condition
     from .definition import load_rotor
     from .definition.flight import WindTunnelTrim
     from .results.plots import stability_plot
@@ -944,12 +1031,12 @@ def _cmd_stability(args) -> int:
     if not args.thrust > 0:
         _fail("--thrust must be > 0 N")
     _trim_settings(args)  # validate before the first case
-    target = WindTunnelTrim(
-        thrust=args.thrust, roll_moment=args.roll_moment, pitch_moment=args.pitch_moment
-    )
+    target = _target(WindTunnelTrim, "--thrust/--roll-moment/--pitch-moment",
+                     thrust=args.thrust, roll_moment=args.roll_moment,
+                     pitch_moment=args.pitch_moment)  # fmt: skip
     results, warnings = [], []
     for i, (mu, tilt) in enumerate(zip(mus, tilts, strict=True)):
-        flight = flight_condition(mu, tilt)
+        flight = _flight(mu, tilt)
         print(f"  [{i + 1}/{len(mus)}] mu = {mu:.3f}: trimming ...", file=sys.stderr, flush=True)
         tr = _trimmed(args, rotor, flight, target)
         tr = getattr(tr, "trim", tr)  # a free-wake trim: its inflow stays frozen
@@ -1055,6 +1142,18 @@ def main(argv: list[str] | None = None) -> int:
     except ConvergenceError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 3
+    except Exception as exc:
+        # The last line of defence (docs/reliability.md): the definitions bound every
+        # number and the modal matrices are checked for conditioning, so a numerical
+        # failure here means inputs the checks let through; say so instead of a traceback.
+        # Anything else is a defect and keeps its traceback.
+        numerical = isinstance(exc, ArithmeticError) or type(exc).__name__ == "LinAlgError"
+        if not numerical or os.environ.get("ROTORLAB_DEBUG"):
+            raise
+        print(f"error: the analysis failed numerically ({type(exc).__name__}: {exc}); the "
+              "inputs are probably outside the model's range (docs/reliability.md); "
+              "set ROTORLAB_DEBUG=1 for the traceback", file=sys.stderr)  # fmt: skip
+        return 2
 
 
 if __name__ == "__main__":

@@ -113,7 +113,7 @@ def test_trim_json_has_the_documented_fields(tmp_path, capsys):
 @pytest.mark.parametrize(
     ("extra", "message"),
     [
-        (["--mu", "-0.1", "--thrust", "25000"], "advance_ratio"),
+        (["--mu", "-0.1", "--thrust", "25000"], "--mu"),
         (["--mu", "0.1", "--thrust", "25000", "--harmonics", "0"], "harmonics"),
         (["--mu", "0.1"], "--thrust"),
     ],

@@ -1,7 +1,8 @@
 """Shared pydantic base and constrained field types for rotor definitions.
 
 Definitions are strict: unknown keys are errors (typos must not be ignored), numbers
-must be numbers (``"5"`` is not 5), NaN and infinity are refused.
+must be numbers (``"5"`` is not 5), NaN and infinity are refused, and no magnitude
+exceeds ``MAX_MAGNITUDE`` unless a field allows more.
 """
 
 from __future__ import annotations
@@ -10,9 +11,15 @@ from typing import Annotated
 
 from pydantic import BaseModel, ConfigDict, Field
 
-Finite = Annotated[float, Field(allow_inf_nan=False)]
-Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
-NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+#: Magnitude bound of every number in a definition unless its field says otherwise (the
+#: stiffnesses allow 1e16 N m^2): far beyond any rotor's quantity in SI, and small enough
+#: that products of a few of them stay finite in float64 (1e15^6 = 1e90), so an absurd
+#: value is refused by name instead of overflowing inside an analysis.
+MAX_MAGNITUDE = 1e15
+
+Finite = Annotated[float, Field(ge=-MAX_MAGNITUDE, le=MAX_MAGNITUDE, allow_inf_nan=False)]
+Positive = Annotated[float, Field(gt=0, le=MAX_MAGNITUDE, allow_inf_nan=False)]
+NonNegative = Annotated[float, Field(ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False)]
 Fraction01 = Annotated[float, Field(gt=0, le=1, allow_inf_nan=False)]
 Name = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.+-]+$")]
 
