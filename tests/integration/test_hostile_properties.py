@@ -15,6 +15,7 @@ import copy
 import io
 import json
 import math
+import os
 import tomllib
 from contextlib import redirect_stderr, redirect_stdout
 from importlib import resources
@@ -37,7 +38,9 @@ SWEEP = tomllib.loads((DATA / "sweeps" / "smart-tip-mass.toml").read_text())
 # Each example's budget: a command refused must be refused at once; one that runs must
 # finish well inside the documented limits (the cheapest commands are used).
 SETTINGS = settings(
-    max_examples=25, deadline=20000, derandomize=True,
+    # ROTORLAB_PROPERTY_EXAMPLES=500 for a deeper search than CI's
+    max_examples=int(os.environ.get("ROTORLAB_PROPERTY_EXAMPLES", "25")), deadline=20000,
+    derandomize=True,
     suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
 )  # fmt: skip
 
@@ -101,6 +104,8 @@ def mutated(draw, doc):
     changes = []
     for _ in range(draw(st.integers(1, 3))):
         leaves = [p for p, _ in _leaves(doc) if p]
+        if not leaves:  # everything removed already
+            break
         kind = draw(st.sampled_from(["number", "type", "delete", "unknown", "short-list"]))
         path = draw(st.sampled_from(leaves))
         if kind == "number":
