@@ -35,12 +35,12 @@ roll_moment = 10.0
 pitch_moment = 10.0
 
 [numerics]
-harmonics = 3
+harmonics = 5
 """
 
 
 def tiny_study(folder: Path, n_flights: int = 1, rotors=("bo105-baseline",)) -> Path:
-    """Write a forward-flight study of ``n_flights`` flights, linear inflow, 3 harmonics."""
+    """Write a forward-flight study of ``n_flights`` flights, linear inflow, 5 harmonics."""
     flights = "".join(
         f"\n[[flights]]\nadvance_ratio = {0.1 + 0.02 * i:.2f}\nshaft_tilt_deg = 2.0\n"
         for i in range(n_flights)
@@ -196,10 +196,10 @@ def test_report_only_failing_midway_leaves_the_old_report(tmp_path, cached_run, 
     assert main(["study", str(cached_run), "-o", str(dest)]) == 0
     old = snapshot(dest)
     def broken(*args):
-        raise ZeroDivisionError("midway")
+        raise RuntimeError("midway")  # a defect, not a numerical failure: it propagates
 
     monkeypatch.setattr(study_report, "render_html", broken)
-    with pytest.raises(ZeroDivisionError):
+    with pytest.raises(RuntimeError):
         main(["study", str(cached_run), "-o", str(dest), "--report-only"])
     assert snapshot(dest) == old
     monkeypatch.undo()

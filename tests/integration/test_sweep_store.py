@@ -25,7 +25,7 @@ from rotorlab.cli import main
 from rotorlab.definition.sweep import load_sweep
 
 DATA = Path(__file__).parents[1] / "data"
-# Two cheap cases of the 12-case sweep (trim only, 3 harmonics).
+# Two cheap cases of the 12-case sweep (trim only, 5 harmonics).
 TWO = (
     (DATA / "sweep-12.toml").read_text()
     .replace("values = [0.2, 0.6, 1.0]", "values = [0.2, 0.6]")
@@ -92,18 +92,18 @@ def _metrics(store, sweep, base):
 @pytest.mark.parametrize(
     ("old", "new", "changes"),
     [
-        ("harmonics = 3", "harmonics = 4", True),
+        ("harmonics = 5", "harmonics = 6", True),
         ('analyses = ["trim"]', 'analyses = ["trim"]\nmetrics = ["theta0_deg"]', True),
         ('analyses = ["trim"]', 'analyses = ["trim"]\nhover_thrust = 20000.0', True),
         ('analyses = ["trim"]', 'analyses = ["trim"]\nmax_frequency_per_rev = 5.0', True),
-        ("harmonics = 3", "harmonics = 3\nflight = { advance_ratio = 0.2, shaft_tilt_deg = 3.0 }",
+        ("harmonics = 5", "harmonics = 5\nflight = { advance_ratio = 0.2, shaft_tilt_deg = 3.0 }",
          True),
-        ("harmonics = 3", "harmonics = 3\ntarget = { thrust = 24000.0, roll_moment = 10.0, "
+        ("harmonics = 5", "harmonics = 5\ntarget = { thrust = 24000.0, roll_moment = 10.0, "
          "pitch_moment = 10.0 }", True),
         ('values = [0.0]', "values = [0.0]\nscale = true", True),
         ('name = "test-12"', 'name = "renamed"\ndescription = "other words"', False),
         ("values = [0.2, 0.6]", "values = [0.2, 0.6, 0.8]", False),  # a grid extended
-        ("harmonics = 3", "harmonics = 3\nlimits = { max_vertical_4rev_N = 5.1 }", False),
+        ("harmonics = 5", "harmonics = 5\nlimits = { max_vertical_4rev_N = 5.1 }", False),
         ('design = "grid"', 'design = "grid"\nseed = 7', False),
     ],
 )
@@ -131,7 +131,7 @@ def test_edited_definition_is_refused_then_computed_beside_with_reuse(done, clie
     path, store = _copy(done, tmp_path)
     old_sweep, base = load_sweep(path)
     old = _metrics(store, old_sweep, base)
-    edited = _write(tmp_path, path.read_text().replace("harmonics = 3", "harmonics = 4"), "h.toml")
+    edited = _write(tmp_path, path.read_text().replace("harmonics = 5", "harmonics = 6"), "h.toml")
     sweep, base = load_sweep(edited)
     with pytest.raises(SweepError, match=r"differs in: harmonics.*--reuse"):
         run_sweep(sweep, base, store, client=client, **QUIET)
@@ -156,12 +156,14 @@ def test_same_definition_resumes_and_limits_are_judged_on_stored_metrics(done, c
     assert main(["sweep", str(path), "-o", str(store), "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["computed"] == 0 and out["already"] == 2 and len(out["best"]) == 2
-    limited = _write(path.parent, path.read_text() + "\n[limits]\nmax_vertical_4rev_N = 5.1\n",
-                     "limited.toml")  # fmt: skip
+    # a bound between the two stored cases' 4/rev vertical forces admits one of them
+    bound = sum(b["metrics"]["vertical_4rev_N"] for b in out["best"]) / 2
+    limited = _write(path.parent, path.read_text() + f"\n[limits]\nmax_vertical_4rev_N = "
+                     f"{bound!r}\n", "limited.toml")  # fmt: skip
     assert main(["sweep", str(limited), "-o", str(store), "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["computed"] == 0 and len(out["best"]) == 1
-    assert out["best"][0]["metrics"]["vertical_4rev_N"] <= 5.1
+    assert out["best"][0]["metrics"]["vertical_4rev_N"] <= bound
     assert _rows(store) == before
 
 
@@ -361,7 +363,7 @@ def test_unreachable_scheduler_fails_fast_naming_it(done, tmp_path, capsys):
     [
         (None, None, "3", "no parameter with a range"),
         ("values = [0.2, 0.6]", "range = [0.2, 0.6]", "3", "needs ['morph', 'trim', 'stability']"),
-        ("values = [0.2, 0.6]", "range = [0.2, 0.6]", "0", "must be a number of evaluations"),
+        ("values = [0.2, 0.6]", "range = [0.2, 0.6]", "0", "--optimize"),
     ],
 )
 def test_optimize_is_validated_before_the_sweep(tmp_path, capsys, old, new, n, message):
@@ -370,7 +372,12 @@ def test_optimize_is_validated_before_the_sweep(tmp_path, capsys, old, new, n, m
         text = text.replace('analyses = ["trim"]', 'analyses = ["morph", "trim", "stability"]')
     path = _write(tmp_path, text)
     store = tmp_path / "o.sqlite"
-    _fails(capsys, ["sweep", str(path), "-o", str(store), "--optimize", n], message)
+    if n == "0":  # refused by the option's type, before the command runs
+        with pytest.raises(SystemExit) as exc:
+            main(["sweep", str(path), "-o", str(store), "--optimize", n])
+        assert exc.value.code == 2 and "--optimize" in capsys.readouterr().err
+    else:
+        _fails(capsys, ["sweep", str(path), "-o", str(store), "--optimize", n], message)
     assert not store.exists()  # nothing computed
 
 
