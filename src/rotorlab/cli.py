@@ -6,6 +6,7 @@ Thin: parse arguments, call an analysis, print or save its result.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import os
@@ -20,7 +21,7 @@ from .errors import ConvergenceError, DefinitionError
 # Option types: argparse names the option in its message ("argument --thrust: ...") and
 # exits with status 2 before any work, so a bad value never reaches an analysis.
 def _number(text: str) -> float:
-    from .definition.base import MAX_MAGNITUDE
+    from .definition.base import MAX_MAGNITUDE, MIN_MAGNITUDE
 
     try:
         value = float(text)
@@ -29,6 +30,10 @@ def _number(text: str) -> float:
     if abs(value) > MAX_MAGNITUDE:  # NaN passes here and is refused by the callers
         raise argparse.ArgumentTypeError(
             f"must be at most {MAX_MAGNITUDE:g} in magnitude, got {text!r}"
+        )
+    if 0 < abs(value) < MIN_MAGNITUDE:
+        raise argparse.ArgumentTypeError(
+            f"must be 0 or at least {MIN_MAGNITUDE:g} in magnitude, got {text!r}"
         )
     return value
 
@@ -80,6 +85,20 @@ def _positive_int(text: str) -> int:
     return _integer(text, 1)
 
 
+def _float_range(low: float, high: float):
+    """Return a parser of finite numbers in [low, high] (a cost bound: docs/reliability.md)."""
+
+    def parse(text: str) -> float:
+        value = _number(text)
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(
+                f"must be a number in [{low:g}, {high:g}], got {text!r}"
+            )
+        return value
+
+    return parse
+
+
 def _int_range(low: int, high: int):
     """Return a parser of integers in [low, high] (a cost bound: docs/reliability.md)."""
 
@@ -100,6 +119,10 @@ MAX_MODES_LISTED = 200
 MAX_SPEED_POINTS = 200
 MAX_WORKERS = 256
 MAX_OPTIMIZER_EVALUATIONS = 1000
+# The free wake's size grows with (360 / step)^2 x turns; finer or longer wakes than these
+# are refused (a study file's numerics have the same step bound and turns <= 10).
+MIN_WAKE_STEP_DEG = 2.5
+MAX_WAKE_TURNS = 10.0
 
 
 def _non_negative_int(text: str) -> int:
@@ -117,6 +140,47 @@ def _output_file(text: str) -> str:
             f"folder {str(path.parent)!r} of {text!r} does not exist (create it first)"
         )
     return text
+
+
+def _check_output(option: str, text: str | None, kind: str) -> None:
+    """Refuse, before any work, an output the command could not write.
+
+    ``kind`` is ``"folder"`` (created here, so a later write finds it), ``"image"`` (a
+    file in a writable folder with an image format matplotlib writes) or ``"file"``.
+    """
+    if text is None:
+        return
+    path = Path(text)
+    if kind == "folder":
+        if path.exists() and not path.is_dir():
+            _fail(f"{option} {text}: is a file, must be a folder (or a new name)")
+        try:
+            path.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            _fail(f"{option} {text}: cannot create the folder ({exc.strerror or exc})")
+        folder = path
+    else:
+        if path.is_dir():
+            _fail(f"{option} {text}: is a folder, must be a file path")
+        folder = path.parent
+        if kind == "image":
+            suffix = path.suffix.lower().lstrip(".")
+            if suffix not in {"png", "pdf", "svg", "jpg", "jpeg", "eps", "ps", "tif", "tiff"}:
+                _fail(f"{option} {text}: unknown image format {path.suffix!r}; "
+                      "allowed: .png, .pdf, .svg, .jpg, .eps, .ps, .tif")  # fmt: skip
+    if not os.access(folder, os.W_OK | os.X_OK) or not _can_create_in(folder):
+        _fail(f"{option} {text}: the folder {str(folder)!r} cannot be written")
+
+
+def _can_create_in(folder: Path) -> bool:
+    """Whether a file can really be created in ``folder`` (root passes ``os.access``)."""
+    import tempfile
+
+    try:
+        with tempfile.NamedTemporaryFile(dir=folder, prefix=".rotorlab-probe-"):
+            return True
+    except OSError:
+        return False
 
 
 def _fail(message: str) -> NoReturn:
@@ -615,6 +679,11 @@ def _sweep(args) -> int:
             o = summary["optimum"]
             print(f"  optimum ({o['evaluations']} evaluations, feasible {o['feasible']}): "
                   f"{o['params']} -> {o['metrics']}")  # fmt: skip
+    if summary["total"] and summary["failed"] == summary["total"]:
+        # every case failed: the status says so (their errors are in the store)
+        print(f"error: all {summary['total']} cases failed (their errors are in {store}, "
+              "and in cases.csv with --plot)", file=sys.stderr)  # fmt: skip
+        return 3
     return 0
 
 
@@ -675,6 +744,11 @@ def _cmd_study(args) -> int:
               f"{out} holds the partial study", file=sys.stderr)  # fmt: skip
         signum = results.get("interrupted_signal")
         return 128 + signum if signum else 1
+    if n_failed and not results["cases"]:  # nothing converged: say so in the status too
+        first = results["failed_cases"][0]
+        print(f"error: every case failed; the first: {first.get('rotor')} "
+              f"{first.get('inflow', '')}: {first.get('error')}", file=sys.stderr)  # fmt: skip
+        return 3
     return 0
 
 
@@ -691,14 +765,14 @@ def _add_response_options(p):
     )
     p.add_argument(
         "--wake-step",
-        type=_positive,
+        type=_float_range(MIN_WAKE_STEP_DEG, 30.0),
         default=10.0,
         metavar="DEG",
         help="free wake: azimuth and wake-age step (deg; 360/step a multiple of the blades)",
     )
     p.add_argument(
         "--wake-turns",
-        type=_positive,
+        type=_float_range(0.25, MAX_WAKE_TURNS),
         default=2.0,
         metavar="REVS",
         help="free wake: free tip-vortex length (revolutions; a prescribed far wake follows "
@@ -888,6 +962,8 @@ def _cmd_fanplot(args) -> int:
         _fail(f"--max-fraction: got {args.max_fraction:g}; allowed: (0, 3]")
     if args.points < 2:
         _fail(f"--points: got {args.points}; allowed: an integer >= 2")
+    _check_output("-o", args.output, "image")
+    _check_output("--json", args.json, "file")
     rotor = load_rotor(args.rotor, allow_outside=args.allow_outside_paths)
 
     def progress(i, n):
@@ -954,6 +1030,7 @@ def _cmd_trim(args) -> int:
     from .results.text import format_free_wake, format_trim
 
     rotor = load_rotor(args.rotor, allow_outside=args.allow_outside_paths)
+    _check_output("--plot", args.plot, "folder")
     flight = _flight(args.mu, args.shaft_deg)
     if args.trim == "wind-tunnel":
         if args.thrust is None or not args.thrust > 0:
@@ -1013,6 +1090,7 @@ def _cmd_stability(args) -> int:
     from .results.text import format_stability
 
     rotor = load_rotor(args.rotor, allow_outside=args.allow_outside_paths)
+    _check_output("--plot", args.plot, "image")
     dynamic = None
     if args.inflow_dynamics == "pitt-peters":
         if args.method != "mbc":
@@ -1074,6 +1152,7 @@ def _cmd_morph(args) -> int:
     from .results.text import format_morph
 
     rotor = load_rotor(args.rotor, allow_outside=args.allow_outside_paths)
+    _check_output("--plot", args.plot, "folder")
     raw = rotor.model_dump(mode="python", exclude_none=True)
     if args.mrf_factor is not None:
         if not raw["mrf_zones"]:
@@ -1142,6 +1221,12 @@ def main(argv: list[str] | None = None) -> int:
     except ConvergenceError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 3
+    except OSError as exc:  # writing the output (a full disk, a closed pipe)
+        if os.environ.get("ROTORLAB_DEBUG"):
+            raise
+        with contextlib.suppress(OSError):
+            print(f"error: cannot write the output: {exc}", file=sys.stderr)
+        return 1
     except Exception as exc:
         # The last line of defence (docs/reliability.md): the definitions bound every
         # number and the modal matrices are checked for conditioning, so a numerical

@@ -168,9 +168,10 @@ def test_hover_morphing_study(tmp_path):
 
 
 def test_a_case_that_cannot_trim_is_reported_not_fatal(tmp_path):
-    """A case that cannot trim fails alone: outputs written, the error listed, exit 0.
+    """A case that cannot trim fails alone: outputs written, the error listed.
 
-    The thrust is beyond the rotor's reach.
+    The thrust is beyond the rotor's reach.  It is the study's only case, so no case
+    converged and the status is 3 (a study with other, converged cases exits 0).
     """
     from rotorlab.cli import main
 
@@ -181,7 +182,7 @@ def test_a_case_that_cannot_trim_is_reported_not_fatal(tmp_path):
     )
     path = tmp_path / "s.toml"
     path.write_text(text)
-    assert main(["study", str(path), "-o", str(tmp_path / "out"), "--workers", "1"]) == 0
+    assert main(["study", str(path), "-o", str(tmp_path / "out"), "--workers", "1"]) == 3
     res = json.loads((tmp_path / "out" / "results.json").read_text())
     assert res["cases"] == [] and len(res["failed_cases"]) == 1
     assert "ConvergenceError" in res["failed_cases"][0]["error"]

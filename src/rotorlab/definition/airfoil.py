@@ -11,7 +11,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field
 
-from .base import DefinitionModel, Finite, NonNegative, Positive
+from .base import DefinitionModel, Finite, NonNegative, NotTiny, Positive
 
 
 class AnalyticAirfoil(DefinitionModel):
@@ -35,13 +35,13 @@ class AnalyticAirfoil(DefinitionModel):
     """
 
     kind: Literal["analytic"] = "analytic"
-    lift_slope: Annotated[float, Field(gt=0, le=2 * math.pi * 1.2, allow_inf_nan=False)]
-    zero_lift_angle_deg: Annotated[float, Field(ge=-10, le=10, allow_inf_nan=False)] = 0.0
+    lift_slope: Annotated[float, Field(gt=0, le=2 * math.pi * 1.2, allow_inf_nan=False), NotTiny]
+    zero_lift_angle_deg: Annotated[float, Field(ge=-10, le=10, allow_inf_nan=False), NotTiny] = 0.0
     cd0: NonNegative
     d1: Finite = 0.0
     d2: NonNegative = 0.0
-    cm0: Annotated[float, Field(ge=-0.5, le=0.5, allow_inf_nan=False)] = 0.0
-    stall_angle_deg: Annotated[float, Field(gt=0, le=30, allow_inf_nan=False)] = 15.0
+    cm0: Annotated[float, Field(ge=-0.5, le=0.5, allow_inf_nan=False), NotTiny] = 0.0
+    stall_angle_deg: Annotated[float, Field(gt=0, le=30, allow_inf_nan=False), NotTiny] = 15.0
 
 
 class C81Airfoil(DefinitionModel):

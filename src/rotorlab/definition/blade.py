@@ -16,7 +16,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
-from .base import DefinitionModel, Finite, Name, NonNegative, Positive
+from .base import DefinitionModel, Finite, Name, NonNegative, NotTiny, Positive
 
 _ARRAY_FIELDS = (
     "mass_per_length",
@@ -35,7 +35,7 @@ _ARRAY_FIELDS = (
 
 
 #: Bending and torsional stiffness, N m^2: positive, at most 1e16 (plausibility).
-Stiffness = Annotated[float, Field(gt=0, le=1e16, allow_inf_nan=False)]
+Stiffness = Annotated[float, Field(gt=0, le=1e16, allow_inf_nan=False), NotTiny]
 
 
 class BladeTable(DefinitionModel):
@@ -80,7 +80,7 @@ class BladeTable(DefinitionModel):
 
     stations: Annotated[list[Finite], Field(min_length=2)]
     interpolation: Literal["linear", "piecewise-constant"] = "linear"
-    mass_per_length: list[Annotated[float, Field(gt=0, le=1e4, allow_inf_nan=False)]]
+    mass_per_length: list[Annotated[float, Field(gt=0, le=1e4, allow_inf_nan=False), NotTiny]]
     flap_stiffness: list[Stiffness]
     lag_stiffness: list[Stiffness]
     torsional_stiffness: list[Stiffness]

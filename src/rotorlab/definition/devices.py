@@ -11,7 +11,7 @@ from typing import Annotated
 
 from pydantic import Field, model_validator
 
-from .base import DefinitionModel, Finite, Fraction01, Name, Positive
+from .base import DefinitionModel, Finite, Fraction01, Name, NotTiny, Positive
 
 #: Force of one SMA ribbon, N: the seed paper's 13 ribbons = 6500 N, 30 = 15 kN.
 SMA_FORCE_PER_RIBBON_N = 500.0
@@ -38,7 +38,7 @@ class PointMass(DefinitionModel):
 
     name: Name
     position: Finite
-    mass: Annotated[float, Field(gt=0, le=1e4, allow_inf_nan=False)]
+    mass: Annotated[float, Field(gt=0, le=1e4, allow_inf_nan=False), NotTiny]
     chordwise_offset: Finite = 0.0
     vertical_offset: Finite = 0.0
 
@@ -100,7 +100,7 @@ class SMAActuator(DefinitionModel):
     name: Name
     start: Finite
     end: Finite
-    force: Annotated[float, Field(ge=0, le=1e5, allow_inf_nan=False)] | None = None
+    force: Annotated[float, Field(ge=0, le=1e5, allow_inf_nan=False), NotTiny] | None = None
     ribbons: Annotated[int, Field(ge=0, le=1000)] | None = None
     force_per_ribbon: Positive = SMA_FORCE_PER_RIBBON_N
     offset: Finite

@@ -7,7 +7,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field
 
-from .base import DefinitionModel, Finite, NonNegative, Positive
+from .base import DefinitionModel, Finite, NonNegative, NotTiny, Positive
 
 
 class FlightCondition(DefinitionModel):
@@ -23,8 +23,8 @@ class FlightCondition(DefinitionModel):
         propulsive trim it is the initial guess; the trim solves for it.
     """
 
-    advance_ratio: Annotated[float, Field(ge=0, le=0.6, allow_inf_nan=False)]
-    shaft_tilt_deg: Annotated[float, Field(ge=-30, le=30, allow_inf_nan=False)] = 0.0
+    advance_ratio: Annotated[float, Field(ge=0, le=0.6, allow_inf_nan=False), NotTiny]
+    shaft_tilt_deg: Annotated[float, Field(ge=-30, le=30, allow_inf_nan=False), NotTiny] = 0.0
 
     @property
     def shaft_tilt(self) -> float:

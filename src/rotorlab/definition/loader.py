@@ -345,7 +345,13 @@ def _apply_extends(raw: dict, base_dir: Path, source: str, depth: int, allow_out
     parent_path = resolve_rotor_path(
         parent, relative_to=base_dir, allow_outside=allow_outside, field="extends", source=source
     )
-    return merge_definitions(_read_merged(parent_path, depth + 1, allow_outside), raw)
+    try:
+        return merge_definitions(_read_merged(parent_path, depth + 1, allow_outside), raw)
+    except DefinitionError as exc:  # name the variant's file, not the merge
+        raise DefinitionError(
+            [Problem(q.path, q.value, q.message, source if q.source == "<extends>" else q.source)
+             for q in exc.problems]
+        ) from None  # fmt: skip
 
 
 def _check_counts(raw: dict, source: str) -> None:
@@ -373,6 +379,12 @@ def merge_definitions(base: dict, override: dict) -> dict:
             kinds_differ = "kind" in value and old.get("kind") != value["kind"]
             out[key] = value if kinds_differ else merge_definitions(old, value)
         elif key in _NAMED_LISTS and _named_tables(old) and _named_tables(value):
+            names = [item["name"] for item in value]
+            twice = sorted({n for n in names if names.count(n) > 1})
+            if twice:  # merged by name, the second would silently win
+                raise DefinitionError([Problem(key, twice, "two entries of a variant have "
+                                               "the same name; names must differ",
+                                               "<extends>")])  # fmt: skip
             merged = {item["name"]: item for item in old}
             for item in value:
                 prior = merged.get(item["name"])

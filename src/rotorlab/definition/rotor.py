@@ -13,7 +13,7 @@ from pydantic import Field, model_validator
 
 from ..conventions import ISA_SEA_LEVEL_DENSITY, ISA_SEA_LEVEL_SPEED_OF_SOUND
 from .airfoil import Airfoil
-from .base import DefinitionModel, Name, NonNegative, Positive
+from .base import DefinitionModel, Name, NonNegative, NotTiny, Positive
 from .blade import BladeTable
 from .devices import MRFZone, PointMass, SMAActuator
 
@@ -122,12 +122,12 @@ class HingeRoot(DefinitionModel):
     kind: Literal["hinge"]
     offset: NonNegative = 0.0
     lag_offset: NonNegative | None = None
-    flap_spring: Annotated[float, Field(ge=0, le=1e10, allow_inf_nan=False)] = 0.0
-    lag_spring: Annotated[float, Field(ge=0, le=1e10, allow_inf_nan=False)] = 0.0
+    flap_spring: Annotated[float, Field(ge=0, le=1e10, allow_inf_nan=False), NotTiny] = 0.0
+    lag_spring: Annotated[float, Field(ge=0, le=1e10, allow_inf_nan=False), NotTiny] = 0.0
     lag_damper: NonNegative = 0.0
     elastomeric_damper: ElastomericDamper | None = None
     pitch_link_stiffness: Positive | None = None
-    delta3_deg: Annotated[float, Field(ge=-70, le=70, allow_inf_nan=False)] = 0.0
+    delta3_deg: Annotated[float, Field(ge=-70, le=70, allow_inf_nan=False), NotTiny] = 0.0
 
     @property
     def lag_hinge(self) -> float:
@@ -160,7 +160,7 @@ class RotorSection(DefinitionModel):
     number_of_blades: Annotated[int, Field(ge=1, le=12)]
     radius: Positive
     rotor_speed: Positive
-    precone_deg: Annotated[float, Field(ge=-10, le=10, allow_inf_nan=False)] = 0.0
+    precone_deg: Annotated[float, Field(ge=-10, le=10, allow_inf_nan=False), NotTiny] = 0.0
     root: RootBoundary
     root_cutout: NonNegative = 0.0
 
@@ -176,8 +176,10 @@ class Atmosphere(DefinitionModel):
         ``a_inf``, m/s, in [200, 400].
     """
 
-    air_density: Annotated[float, Field(gt=0, le=2, allow_inf_nan=False)] = ISA_SEA_LEVEL_DENSITY
-    speed_of_sound: Annotated[float, Field(ge=200, le=400, allow_inf_nan=False)] = (
+    air_density: Annotated[float, Field(gt=0, le=2, allow_inf_nan=False), NotTiny] = (
+        ISA_SEA_LEVEL_DENSITY
+    )
+    speed_of_sound: Annotated[float, Field(ge=200, le=400, allow_inf_nan=False), NotTiny] = (
         ISA_SEA_LEVEL_SPEED_OF_SOUND
     )
 
@@ -269,6 +271,11 @@ def _consistency_problems(d: RotorDefinition):
     unit = d.radial_basis
     tip = 1.0 if unit == "r/R" else d.rotor.radius
     hint = " (radial_basis is 'r/R'; did you mean 'm'?)" if unit == "r/R" else ""
+    for key in ("point_masses", "mrf_zones", "sma_actuators"):
+        names = [item.name for item in getattr(d, key)]
+        for name in sorted({n for n in names if names.count(n) > 1}):
+            yield (f"{key}: two entries are named {name!r}; names must differ (a variant "
+                   "changes an entry by its name)")  # fmt: skip
     root = d.rotor.root.offset
     st = d.blade.stations
 

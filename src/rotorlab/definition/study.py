@@ -28,7 +28,7 @@ from typing import Annotated, Literal
 from pydantic import Field, ValidationError, model_validator
 
 from ..errors import DefinitionError, Problem
-from .base import DefinitionModel, Name, Positive
+from .base import DefinitionModel, Name, NotTiny, Positive
 from .flight import FlightCondition, WindTunnelTrim
 
 Inflow = Literal["linear", "free-wake"]
@@ -66,8 +66,8 @@ class Numerics(DefinitionModel):
     """
 
     harmonics: Annotated[int, Field(ge=1, le=24)] = 8
-    wake_step_deg: Annotated[float, Field(gt=0, le=30, allow_inf_nan=False)] = 10.0
-    wake_turns: Annotated[float, Field(gt=0, le=10, allow_inf_nan=False)] = 2.0
+    wake_step_deg: Annotated[float, Field(ge=2.5, le=30, allow_inf_nan=False), NotTiny] = 10.0
+    wake_turns: Annotated[float, Field(gt=0, le=10, allow_inf_nan=False), NotTiny] = 2.0
 
 
 class StudyDefinition(DefinitionModel):

@@ -166,6 +166,16 @@ class SweepDefinition(DefinitionModel):
         paths = [q for p in self.parameters for q in [p.path, *p.also, *p.tied]]
         if len(set(paths)) != len(paths):
             raise ValueError(f"a parameter path is listed twice: {paths}")
+        fields: dict = {}
+        for p in self.parameters:
+            for q in [p.path, *p.also]:
+                fields.setdefault(q.split("@")[0], []).append(p)
+        for field, ps in fields.items():
+            # "@label" parameters on one field compose only as factors (a scale, or a
+            # scaled region); two values set on one field would contradict each other.
+            if len(ps) > 1 and not all(q.scale for q in ps):
+                raise ValueError(f"parameters {[q.path for q in ps]} set one field, {field}: "
+                                 "only scale = true parameters may share a field")  # fmt: skip
         if {"stability", "hub_loads"} & set(self.analyses) and "trim" not in self.analyses:
             raise ValueError("analyses: stability and hub_loads need trim (both use the "
                              "trimmed state)")  # fmt: skip
@@ -225,10 +235,56 @@ def load_sweep(path: str | Path, allow_outside: bool = False) -> tuple[SweepDefi
             except DefinitionError as exc:
                 problems += exc.problems
     if not problems:
+        problems = _parameter_problems(sweep, p.parent, str(p))
+    if not problems:
         problems = _harmonics_problems(sweep, p.parent, str(p))
     if problems:
         raise DefinitionError(problems)
     return sweep, p.parent
+
+
+def _parameter_problems(sweep: SweepDefinition, base_dir: Path, source: str) -> list[Problem]:
+    """Apply each parameter's first value to the rotors: a path that names nothing fails now.
+
+    Without this a path to a missing field failed in every case, each stored as failed,
+    and the command still ended with exit 0.  A ``region`` must lie on the blade.
+    """
+    from ..analyses.sweep import apply_parameters, expand_tied, parameter_specs
+    from .loader import load_rotor
+
+    specs = parameter_specs(sweep)
+    rotors = {}
+    for field in ("rotor", "reference_rotor"):
+        entry = getattr(sweep, field)
+        if entry is not None:
+            try:
+                rotors[field] = load_rotor(entry, relative_to=base_dir).model_dump(
+                    mode="python", exclude_none=True
+                )
+            except DefinitionError as exc:
+                return exc.problems
+    problems = []
+    for i, par in enumerate(sweep.parameters):
+        first = par.values[0] if par.values is not None else par.range[0]
+        params = expand_tied(sweep, {par.path: float(first)})
+        targets = ["rotor"] + (["reference_rotor"] if par.applies_to == "both" else [])
+        for field in targets:
+            rotor = rotors[field]
+            if par.region is not None:
+                st = rotor.get("blade", {}).get("stations", [])
+                if st and not (st[0] <= par.region[0] < par.region[1] <= st[-1]):
+                    problems.append(Problem(f"parameters[{i}].region", par.region,
+                                            f"must lie on the blade of {field} "
+                                            f"{getattr(sweep, field)}: within its stations "
+                                            f"[{st[0]:g}, {st[-1]:g}]", source))  # fmt: skip
+                    continue
+            try:
+                apply_parameters(rotor, sweep.flight.model_dump(), params, specs)
+            except ValueError as exc:
+                problems.append(Problem(f"parameters[{i}].path", par.path,
+                                        f"{exc} (in {field} {getattr(sweep, field)})",
+                                        source))  # fmt: skip
+    return problems
 
 
 def _harmonics_problems(sweep: SweepDefinition, base_dir: Path, source: str) -> list[Problem]:
