@@ -12,17 +12,14 @@ from pathlib import Path
 
 import pytest
 
-from rotorlab.cli import main
 from rotorlab.errors import DefinitionError
+from tests.unit.test_cli_values import _exit_and_err
 
 
 def _exit(argv, capsys):
-    try:
-        code = main(argv)
-    except SystemExit as exc:
-        code = exc.code
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
+    """Run the command in-process: exit status, stdout, stderr."""
+    code, err, out = _exit_and_err(argv, capsys)
+    return code, out, err
 
 
 @pytest.mark.parametrize(
