@@ -1074,7 +1074,7 @@ def _cmd_trim(args) -> int:
 
 def _floats(text, name):
     try:
-        values = [float(v) for v in str(text).split(",") if v.strip()]
+        values = [float(v) for v in str(text).split(",")]  # an empty item is an error
     except ValueError:
         values = [math.nan]
     if not values or not all(math.isfinite(v) for v in values):

@@ -124,3 +124,18 @@ def test_tiny_numbers_in_definitions_are_refused():
     with pytest.raises(ValueError, match="at least 1e-12"):
         FlightCondition(advance_ratio=1e-300)
     assert FlightCondition(advance_ratio=0.0).advance_ratio == 0.0
+
+
+def test_a_byte_order_mark_is_read_past(tmp_path):
+    """A rotor file saved with a UTF-8 BOM was refused as an invalid statement."""
+    from rotorlab.definition import load_rotor
+
+    f = tmp_path / "bom.toml"
+    f.write_bytes(b"\xef\xbb\xbf" + b'extends = "bo105-baseline"\nname = "bom"\n')
+    assert load_rotor(f).name == "bom"
+
+
+def test_an_empty_item_in_a_list_of_advance_ratios_is_refused(capsys):
+    code, out, err = _exit(["stability", "bo105-baseline", "--mu", "0.1,", "--thrust", "2e4"],
+                           capsys)  # fmt: skip
+    assert code == 2 and out == "" and "--mu" in err

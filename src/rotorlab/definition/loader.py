@@ -283,7 +283,8 @@ def read_toml(path: Path, what: str = "file", max_bytes: int = MAX_FILE_BYTES) -
         if size > max_bytes:
             raise DefinitionError([Problem("", _MISSING, f"{what} is {size} bytes; the limit "
                                            f"is {max_bytes} bytes", str(path))])  # fmt: skip
-        text = path.read_text(encoding="utf-8")
+        # utf-8-sig: a byte-order mark (some editors write one) is not part of the TOML
+        text = path.read_text(encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as exc:
         raise DefinitionError(
             [Problem("", _MISSING, f"cannot read {what}: {exc}", str(path))]
