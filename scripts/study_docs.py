@@ -37,12 +37,13 @@ import tempfile
 from pathlib import Path
 
 from rotorlab.results.claims import CLAIMS_DOC, DAMPING_DOC, LOADS_DOC
-from rotorlab.results.seed_tables import SEED_TABLE_NUMBER, seed_dampings
+from rotorlab.results.seed_tables import SEED_TABLE_NUMBER
 from rotorlab.results.study_report import (
     _cases_at,
     _flights,
     _rotor_names,
     damping_columns,
+    damping_grid,
     zeta_percent,
 )
 
@@ -159,18 +160,14 @@ def render_damping(results: dict) -> str:
         ]
         out.append("| rank | " + " | ".join(head) + " |")
         out.append("|---|" + "---|" * len(cols))
-        n = max(len(by[k].get("dampings", [])) for k in cols)
-        for k in range(n):
+        for k, row in enumerate(damping_grid(by, cols, roles, seed)):
             cells = []
-            for inflow, r in cols:
-                c = by[inflow, r]
-                d = c.get("dampings", [])
-                if k >= len(d):
+            for cell in row:
+                if cell is None:
                     cells.append("")
                     continue
-                m = d[k]
-                ref = seed_dampings(mu, inflow, roles[r]) if seed and r in roles else None
-                beside = f" / {ref[k]:.2f}" if ref and k < len(ref) else ""
+                m, ref = cell
+                beside = f" / {ref:.2f}" if ref is not None else ""
                 cells.append(
                     f"{zeta_percent(m):.2f}{beside} ({m['label']} "
                     f"{m['frequency_per_rev']:.2f}/rev, {m['real_part_per_s']:.3f} 1/s)"

@@ -456,6 +456,30 @@ def damping_columns(cases, rotors):
     return inflows, by, cols, roles
 
 
+def damping_grid(by, cols, roles, seed: bool) -> list[list]:
+    """Return the rank x column cells of the seed's damping layout.
+
+    Each cell is ``(mode, seed_value)`` (``seed_value`` None without the seed's number) or
+    None where a case has fewer ranked modes; rows are ranks from the least damped.
+    """
+    n = max(len(by[k].get("dampings", [])) for k in cols)
+    grid = []
+    for k in range(n):
+        row = []
+        for inflow, r in cols:
+            c = by[inflow, r]
+            d = c.get("dampings", [])
+            if k >= len(d):
+                row.append(None)
+                continue
+            ref = (
+                seed_dampings(c["advance_ratio"], inflow, roles[r]) if seed and r in roles else None
+            )
+            row.append((d[k], ref[k] if ref and k < len(ref) else None))
+        grid.append(row)
+    return grid
+
+
 def zeta_percent(mode: dict) -> float:
     """Return a stored mode's damping ratio in percent, negative stable (the seed's unit)."""
     return -100.0 * mode["damping_ratio"]
@@ -490,24 +514,17 @@ def _damping_table(cases, rotors, seed: bool) -> str:
         )
         + "</tr>"
     )
-    n = max(len(by[k].get("dampings", [])) for k in cols)
     rows = []
-    for k in range(n):
+    for k, row in enumerate(damping_grid(by, cols, roles, seed)):
         cells = [f'<td class="l">{k + 1}</td>']
-        for inflow, r in cols:
-            c = by[inflow, r]
-            d = c.get("dampings", [])
-            if k >= len(d):
+        for cell in row:
+            if cell is None:
                 cells.append("<td></td>")
                 continue
-            m = d[k]
-            zeta = zeta_percent(m)
-            ref = (
-                seed_dampings(c["advance_ratio"], inflow, roles[r]) if seed and r in roles else None
-            )
-            beside = f" <b>seed {ref[k]:.2f}</b>" if ref and k < len(ref) else ""
+            m, ref = cell
+            beside = f" <b>seed {ref:.2f}</b>" if ref is not None else ""
             cells.append(
-                f"<td>{zeta:.2f} %{beside}<br><small>{m['real_part_per_s']:.3f} 1/s, "
+                f"<td>{zeta_percent(m):.2f} %{beside}<br><small>{m['real_part_per_s']:.3f} 1/s, "
                 f"{html.escape(m['label'])} {m['frequency_per_rev']:.2f}/rev</small></td>"
             )
         rows.append("<tr>" + "".join(cells) + "</tr>")
