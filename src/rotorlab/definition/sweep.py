@@ -234,35 +234,31 @@ def load_sweep(path: str | Path, allow_outside: bool = False) -> tuple[SweepDefi
                 resolve_rotor_path(entry, p.parent, allow_outside, field, str(p))
             except DefinitionError as exc:
                 problems += exc.problems
-    if not problems:
-        problems = _parameter_problems(sweep, p.parent, str(p))
-    if not problems:
-        problems = _harmonics_problems(sweep, p.parent, str(p))
+    if problems:
+        raise DefinitionError(problems)
+    from .loader import load_rotor
+
+    # loaded once for the checks below (each raises DefinitionError naming its problem)
+    rotors = {field: load_rotor(getattr(sweep, field), relative_to=p.parent)
+              for field in ("rotor", "reference_rotor") if getattr(sweep, field)}  # fmt: skip
+    problems = _parameter_problems(sweep, rotors, str(p)) or _harmonics_problems(
+        sweep, rotors, p.parent, str(p)
+    )
     if problems:
         raise DefinitionError(problems)
     return sweep, p.parent
 
 
-def _parameter_problems(sweep: SweepDefinition, base_dir: Path, source: str) -> list[Problem]:
+def _parameter_problems(sweep: SweepDefinition, loaded: dict, source: str) -> list[Problem]:
     """Apply each parameter's first value to the rotors: a path that names nothing fails now.
 
     Without this a path to a missing field failed in every case, each stored as failed,
     and the command still ended with exit 0.  A ``region`` must lie on the blade.
     """
     from ..analyses.sweep import apply_parameters, expand_tied, parameter_specs
-    from .loader import load_rotor
 
     specs = parameter_specs(sweep)
-    rotors = {}
-    for field in ("rotor", "reference_rotor"):
-        entry = getattr(sweep, field)
-        if entry is not None:
-            try:
-                rotors[field] = load_rotor(entry, relative_to=base_dir).model_dump(
-                    mode="python", exclude_none=True
-                )
-            except DefinitionError as exc:
-                return exc.problems
+    rotors = {k: r.model_dump(mode="python", exclude_none=True) for k, r in loaded.items()}
     problems = []
     for i, par in enumerate(sweep.parameters):
         first = par.values[0] if par.values is not None else par.range[0]
@@ -287,7 +283,9 @@ def _parameter_problems(sweep: SweepDefinition, base_dir: Path, source: str) -> 
     return problems
 
 
-def _harmonics_problems(sweep: SweepDefinition, base_dir: Path, source: str) -> list[Problem]:
+def _harmonics_problems(
+    sweep: SweepDefinition, loaded: dict, base_dir: Path, source: str
+) -> list[Problem]:
     """Check ``harmonics`` against every blade count a case with hub loads can have.
 
     Hub loads are needed by ``seed_claims`` and by ``trim`` unless ``metrics`` leaves out
@@ -301,7 +299,7 @@ def _harmonics_problems(sweep: SweepDefinition, base_dir: Path, source: str) -> 
     )
     if not needs:
         return []
-    rotors: list = [sweep.rotor] + ([sweep.reference_rotor] if sweep.reference_rotor else [])
+    rotors: list = [(getattr(sweep, k), r.rotor.number_of_blades) for k, r in loaded.items()]
     for par in sweep.parameters:
         if "rotor.number_of_blades" in [par.path.split("@")[0], *par.also]:
             counts = par.values if par.values is not None else par.range
