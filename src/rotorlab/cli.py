@@ -168,7 +168,7 @@ def _check_output(option: str, text: str | None, kind: str) -> None:
             if suffix not in {"png", "pdf", "svg", "jpg", "jpeg", "eps", "ps", "tif", "tiff"}:
                 _fail(f"{option} {text}: unknown image format {path.suffix!r}; "
                       "allowed: .png, .pdf, .svg, .jpg, .eps, .ps, .tif")  # fmt: skip
-    if not os.access(folder, os.W_OK | os.X_OK) or not _can_create_in(folder):
+    if not _can_create_in(folder):
         _fail(f"{option} {text}: the folder {str(folder)!r} cannot be written")
 
 

@@ -156,36 +156,24 @@ def load_study(
             seen[rotor.name] = (i, entry)
     if study.kind == "forward-flight":
         problems += harmonics_problems(
-            study.numerics.harmonics, loaded, path.parent, "numerics.harmonics", str(path)
+            study.numerics.harmonics, loaded, "numerics.harmonics", str(path)
         )
     if problems:
         raise DefinitionError(problems)
     return study, path.parent
 
 
-def harmonics_problems(harmonics, rotors, base_dir, field, source) -> list[Problem]:
+def harmonics_problems(harmonics, rotors, field, source) -> list[Problem]:
     """Check that ``harmonics`` carry the N/rev hub loads of every rotor (blades + 1).
 
     Fewer harmonics give N/rev hub loads that are exactly zero or wrong
     (:func:`rotorlab.analyses.hubloads.min_harmonics_for_nbrev`), and a zero would pass a
-    load limit.  ``rotors`` are names or files relative to ``base_dir``, or ``(label,
-    blade count)`` pairs; one that does not load is left to the run to report.
+    load limit.  ``rotors`` are ``(label, blade count)`` pairs of the loaded rotors.
     """
     from ..analyses.hubloads import min_harmonics_for_nbrev
-    from .loader import load_rotor
 
     problems = []
-    for rotor in rotors:
-        if isinstance(rotor, tuple):
-            label, n_blades = rotor
-        else:
-            try:
-                label, n_blades = (
-                    rotor,
-                    load_rotor(rotor, relative_to=base_dir).rotor.number_of_blades,
-                )
-            except DefinitionError:
-                continue
+    for label, n_blades in rotors:
         need = min_harmonics_for_nbrev(n_blades)
         if harmonics < need:
             problems.append(

@@ -242,7 +242,7 @@ def load_sweep(path: str | Path, allow_outside: bool = False) -> tuple[SweepDefi
     rotors = {field: load_rotor(getattr(sweep, field), relative_to=p.parent)
               for field in ("rotor", "reference_rotor") if getattr(sweep, field)}  # fmt: skip
     problems = _parameter_problems(sweep, rotors, str(p)) or _harmonics_problems(
-        sweep, rotors, p.parent, str(p)
+        sweep, rotors, str(p)
     )
     if problems:
         raise DefinitionError(problems)
@@ -283,9 +283,7 @@ def _parameter_problems(sweep: SweepDefinition, loaded: dict, source: str) -> li
     return problems
 
 
-def _harmonics_problems(
-    sweep: SweepDefinition, loaded: dict, base_dir: Path, source: str
-) -> list[Problem]:
+def _harmonics_problems(sweep: SweepDefinition, loaded: dict, source: str) -> list[Problem]:
     """Check ``harmonics`` against every blade count a case with hub loads can have.
 
     Hub loads are needed by ``seed_claims`` and by ``trim`` unless ``metrics`` leaves out
@@ -305,4 +303,4 @@ def _harmonics_problems(
             counts = par.values if par.values is not None else par.range
             # The largest swept blade count needs the most harmonics.
             rotors.append((f"{sweep.rotor} ({par.path} = {max(counts):g})", int(max(counts))))
-    return harmonics_problems(sweep.harmonics, rotors, base_dir, "harmonics", source)
+    return harmonics_problems(sweep.harmonics, rotors, "harmonics", source)
