@@ -270,7 +270,7 @@ def render_loads(results: dict) -> str:
                 continue
             cells = []
             for key in ("in_plane_force", "out_of_plane_force"):
-                a, b = lin["hub_loads_4rev"][key], fw["hub_loads_4rev"][key]
+                a, b = lin["hub_loads_nbrev"][key], fw["hub_loads_nbrev"][key]
                 cells += [f"{a:.0f}", f"{b:.0f}", f"{b / a:.1f}" if a else ""]
             out.append(f"| {rotor} | {mu:.2f} | " + " | ".join(cells) + " |")
     return "\n".join(out)

@@ -49,7 +49,7 @@ def test_study_writes_every_output_with_units(smoke_study):
         assert len(c["dampings"]) == 3 and c["dampings"][0]["real_part_per_s"] < 0
     fw = [c for c in res["cases"] if c["inflow"] == "free-wake"]
     assert len(fw) == 4 and all(c["free_wake"]["converged"] for c in fw)
-    for name in ("controls", "hub_loads_4rev", "dampings", "tip_deflections", "seed_claims"):
+    for name in ("controls", "hub_loads_nbrev", "dampings", "tip_deflections", "seed_claims"):
         rows = list(csv.DictReader((smoke_study / f"{name}.csv").open()))
         assert rows, name
     assert "Fz_N" in rows[0] or "claim" in rows[0]
@@ -64,7 +64,7 @@ def test_claims_are_computed_from_the_results(smoke_study):
     assert len(claims) == 11 and all(c["agrees"] in (True, False) for c in claims.values())
     case = {(c["rotor"], c["advance_ratio"], c["inflow"]): c for c in res["cases"]}
     b, s = case[("bo105-baseline", 0.25, "linear")], case[("bo105-smart", 0.25, "linear")]
-    ratio = s["hub_loads_4rev"]["out_of_plane_force"] / b["hub_loads_4rev"]["out_of_plane_force"]
+    ratio = s["hub_loads_nbrev"]["out_of_plane_force"] / b["hub_loads_nbrev"]["out_of_plane_force"]
     got = claims["Out-of-plane 4/rev hub force about 4 times the baseline"]["values"]
     assert got["mu 0.25 linear"] == pytest.approx(ratio)
     lin = claims["Linear inflow predicts lower dampings than the free wake"]

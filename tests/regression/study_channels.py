@@ -20,7 +20,7 @@ def key_numbers(results: dict) -> dict:
         for k, v in c["controls_deg"].items():
             out[f"{case}|controls_deg|{k}"] = v
         for k in ("Fx", "Fy", "Fz", "Mx", "My", "Mz"):
-            out[f"{case}|hub_4rev|{k}"] = c["hub_loads_4rev"][k]
+            out[f"{case}|hub_4rev|{k}"] = c["hub_loads_nbrev"][k]
         for k in ("lag_mean_m", "flap_mean_m", "flap_amplitude_m"):
             out[f"{case}|tip_m|{k}"] = c["tip_summary"][k]
         for i, m in enumerate(c.get("dampings", []), 1):

@@ -12,7 +12,7 @@ def _case(rotor, lag, amp, fz, fip=100.0, mip=100.0, damping=-0.2, inflow="linea
         "tip_summary": {"lag_mean_m": lag, "flap_amplitude_m": amp, "flap_mean_m": 0.0,
                         "flap_1rev_phase_deg": 179.0 if rotor == "s" else -179.0,
                         "twist_mean_deg": -1.0, "twist_amplitude_deg": 0.5},
-        "hub_loads_4rev": {"in_plane_force": fip, "out_of_plane_force": fz,
+        "hub_loads_nbrev": {"in_plane_force": fip, "out_of_plane_force": fz,
                            "in_plane_moment": mip},
         "dampings": [{"real_part_per_s": damping}],
     }  # fmt: skip

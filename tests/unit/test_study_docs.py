@@ -27,7 +27,7 @@ def _case(rotor, inflow, mu, lag, fz, damping):
         "tip_summary": {"lag_mean_m": lag, "flap_amplitude_m": 0.04, "flap_mean_m": 0.0,
                         "flap_1rev_phase_deg": 10.0, "twist_mean_deg": -1.0,
                         "twist_amplitude_deg": 0.5},
-        "hub_loads_4rev": {"in_plane_force": 100.0, "out_of_plane_force": fz,
+        "hub_loads_nbrev": {"in_plane_force": 100.0, "out_of_plane_force": fz,
                            "in_plane_moment": 100.0},
         "dampings": [
             {"label": "lag", "frequency_per_rev": 3.5, "real_part_per_s": damping,

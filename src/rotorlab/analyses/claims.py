@@ -214,7 +214,7 @@ def seed_claims(results: dict) -> list[dict]:
             "some reduction of the vibratory in-plane forces (figs 9-10)",
             every,
             lambda b, s: (
-                s["hub_loads_4rev"]["in_plane_force"] / b["hub_loads_4rev"]["in_plane_force"]
+                s["hub_loads_nbrev"]["in_plane_force"] / b["hub_loads_nbrev"]["in_plane_force"]
             ),
             lambda v: 0.8 <= v < 1.0,
             "smart / baseline in [0.8, 1.0)",
@@ -230,8 +230,8 @@ def seed_claims(results: dict) -> list[dict]:
             "out-of-plane vibratory force four times the baseline (figs 9-10)",
             every,
             lambda b, s: (
-                s["hub_loads_4rev"]["out_of_plane_force"]
-                / b["hub_loads_4rev"]["out_of_plane_force"]
+                s["hub_loads_nbrev"]["out_of_plane_force"]
+                / b["hub_loads_nbrev"]["out_of_plane_force"]
             ),
             lambda v: 3.0 <= v <= 5.0,
             "smart / baseline in [3, 5]",
@@ -247,7 +247,7 @@ def seed_claims(results: dict) -> list[dict]:
             "vibratory hub moments only slightly influenced (figs 9-10)",
             every,
             lambda b, s: (
-                s["hub_loads_4rev"]["in_plane_moment"] / b["hub_loads_4rev"]["in_plane_moment"]
+                s["hub_loads_nbrev"]["in_plane_moment"] / b["hub_loads_nbrev"]["in_plane_moment"]
             ),
             lambda v: 0.8 <= v <= 1.25,
             "smart / baseline in [0.8, 1.25]",

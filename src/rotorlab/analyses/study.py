@@ -104,7 +104,7 @@ def _case_record(tr, inflow: str, stab, times: dict, free_wake=None) -> dict:
         "moments_Nm": d["moments_Nm"],
         "tip_deflection": d["tip_deflection"],
         "tip_summary": _tip_summary(d["tip_deflection"]),
-        "hub_loads_4rev": d["hub_loads_nbrev"],
+        "hub_loads_nbrev": d["hub_loads_nbrev"],
         "newton_iterations": d["newton_iterations"],
         "times_s": times,
     }

@@ -87,7 +87,7 @@ def write_csv(results: dict, folder: Path) -> list[Path]:
         key = {"rotor": c["rotor"], "advance_ratio": c["advance_ratio"], "inflow": c["inflow"]}
         controls.append({**key, **{f"{k}_deg": v for k, v in c["controls_deg"].items()},
                          "thrust_N": c["thrust_N"]})  # fmt: skip
-        hl = c["hub_loads_4rev"]
+        hl = c["hub_loads_nbrev"]
         loads.append({**key, "Fx_N": hl["Fx"], "Fy_N": hl["Fy"], "Fz_N": hl["Fz"],
                       "Mx_Nm": hl["Mx"], "My_Nm": hl["My"], "Mz_Nm": hl["Mz"],
                       "in_plane_force_N": hl["in_plane_force"],
@@ -102,7 +102,7 @@ def write_csv(results: dict, folder: Path) -> list[Path]:
             tips.append({**key, "psi_deg": t["psi_deg"][k], "v_m": t["v_m"][k],
                          "w_m": t["w_m"][k], "phi_deg": t["phi_deg"][k]})  # fmt: skip
     paths.append(_write_rows(folder / "controls.csv", controls))
-    paths.append(_write_rows(folder / "hub_loads_4rev.csv", loads))
+    paths.append(_write_rows(folder / "hub_loads_nbrev.csv", loads))
     if damp:
         paths.append(_write_rows(folder / "dampings.csv", damp))
     paths.append(_write_rows(folder / "tip_deflections.csv", tips))
@@ -211,7 +211,7 @@ def figure_hub_loads(results: dict, mu: float, path: Path) -> Path:
         for i, c in enumerate(cases):
             color, ls = _style(results, c)
             pos = np.arange(3) + (i - (len(cases) - 1) / 2) * width
-            ax.bar(pos, [c["hub_loads_4rev"][k] for k in keys], width, color=color,
+            ax.bar(pos, [c["hub_loads_nbrev"][k] for k in keys], width, color=color,
                    alpha=1.0 if ls == "-" else 0.5, hatch=None if ls == "-" else "//",
                    edgecolor="k", lw=0.4, label=_label(c))  # fmt: skip
         ax.set_xticks(range(3), keys)
@@ -250,7 +250,7 @@ def write_figures(results: dict, folder: Path) -> list[Path]:
         paths += [
             figure_controls(results, mu, folder / f"controls_{tag}.png"),
             figure_tips(results, mu, folder / f"tip_deflections_{tag}.png"),
-            figure_hub_loads(results, mu, folder / f"hub_loads_4rev_{tag}.png"),
+            figure_hub_loads(results, mu, folder / f"hub_loads_nbrev_{tag}.png"),
         ]
     if validation_report.validation_cases(results):
         paths += validation_report.write_figures(results, folder)
@@ -337,8 +337,8 @@ def _reading_tips(cases):
 
 def _reading_loads(cases):
     parts = [
-        f"{_label(c)}: in-plane {c['hub_loads_4rev']['in_plane_force']:.0f} N, "
-        f"out-of-plane {c['hub_loads_4rev']['out_of_plane_force']:.0f} N"
+        f"{_label(c)}: in-plane {c['hub_loads_nbrev']['in_plane_force']:.0f} N, "
+        f"out-of-plane {c['hub_loads_nbrev']['out_of_plane_force']:.0f} N"
         for c in cases
     ]
     return "4/rev force amplitudes: " + "; ".join(parts) + "."  # fmt: skip
@@ -417,7 +417,7 @@ def render_html(results: dict, folder: Path, figures: dict[str, Path]) -> str:
             out.append(f"<h2>mu = {mu:.2f}</h2>")
             out.append(_img(figures[f"controls_{tag}"], _reading_controls(cases)))
             out.append(_img(figures[f"tip_deflections_{tag}"], _reading_tips(cases)))
-            out.append(_img(figures[f"hub_loads_4rev_{tag}"], _reading_loads(cases)))
+            out.append(_img(figures[f"hub_loads_nbrev_{tag}"], _reading_loads(cases)))
             if any(c.get("dampings") for c in cases):
                 seed = "seed_claims" in results
                 number = SEED_TABLE_NUMBER.get(round(mu, 6)) if seed else None
