@@ -15,7 +15,7 @@ import os
 import sys
 from pathlib import Path
 
-from rotorlab.cli import _build_parser
+from rotorlab.cli import build_parser
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "commands.md"
 # argparse wraps at the terminal's width; the page is written at a fixed one.
@@ -60,10 +60,10 @@ EXAMPLES: dict[str, tuple[str, str]] = {
         "and its verification are in [structure](structure.md).",
     ),
     "fanplot": (
-        "rotorlab fanplot bo105-baseline -o fan.png --json fan.json",
+        "rotorlab fanplot bo105-baseline --plot fan/",
         "The fan (Southwell/Campbell) diagram from 0 to 120 % rotor speed with the 1/rev to "
-        "6/rev lines, as a PNG, and the tracked frequencies as JSON: the resonance crossings "
-        "a run-up passes through.",
+        "6/rev lines as `fan/fan.png` (`--json` prints the tracked frequencies): the "
+        "resonance crossings a run-up passes through.",
     ),
     "trim": (
         "rotorlab trim bo105-baseline --trim propulsive --mu 0.2 --weight 25000 "
@@ -127,7 +127,7 @@ def commands(parser: argparse.ArgumentParser) -> dict[str, tuple[str, argparse.A
 
 def render() -> str:
     """Return the whole page."""
-    parser = _build_parser()
+    parser = build_parser()
     cmds = commands(parser)
     if set(cmds) != set(EXAMPLES):
         raise SystemExit(

@@ -1,7 +1,7 @@
 """The seed's forward-flight claims judged together: the joint search and its best case.
 
 Runs (or resumes, ``--store``) the bundled sweep ``seed-claims-search`` -- the same as
-``rotorlab sweep seed-claims-search -o FILE --plot DIR`` -- and prints, as Markdown:
+``rotorlab sweep seed-claims-search --store FILE --plot DIR`` -- and prints, as Markdown:
 
 1. how many claims the cases reproduce (a histogram of ``claims_agreeing``);
 2. per claim: the share of cases agreeing, its smallest distance from its band, and the

@@ -93,7 +93,7 @@ def test_killed_client_resumes_without_recomputing(uninterrupted, tmp_path):
     with a store equal to the uninterrupted run.
     """
     store = tmp_path / "c.sqlite"
-    cmd = [sys.executable, "-m", "rotorlab.cli", "sweep", str(SWEEP), "-o", str(store),
+    cmd = [sys.executable, "-m", "rotorlab.cli", "sweep", str(SWEEP), "--store", str(store),
            "--workers", "2"]  # fmt: skip
     proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)  # fmt: skip

@@ -153,14 +153,14 @@ def test_same_definition_resumes_and_limits_are_judged_on_stored_metrics(done, c
     """A new limit re-ranks the stored cases; nothing is recomputed."""
     _, path, store = done
     before = _rows(store)
-    assert main(["sweep", str(path), "-o", str(store), "--json"]) == 0
+    assert main(["sweep", str(path), "--store", str(store), "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["computed"] == 0 and out["already"] == 2 and len(out["best"]) == 2
     # a bound between the two stored cases' 4/rev vertical forces admits one of them
     bound = sum(b["metrics"]["vertical_4rev_N"] for b in out["best"]) / 2
     limited = _write(path.parent, path.read_text() + f"\n[limits]\nmax_vertical_4rev_N = "
                      f"{bound!r}\n", "limited.toml")  # fmt: skip
-    assert main(["sweep", str(limited), "-o", str(store), "--json"]) == 0
+    assert main(["sweep", str(limited), "--store", str(store), "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["computed"] == 0 and len(out["best"]) == 1
     assert out["best"][0]["metrics"]["vertical_4rev_N"] <= bound
@@ -169,7 +169,7 @@ def test_same_definition_resumes_and_limits_are_judged_on_stored_metrics(done, c
 
 def test_best_lines_show_only_the_metrics_a_case_has(done, capsys):
     _, path, store = done
-    assert main(["sweep", str(path), "-o", str(store)]) == 0
+    assert main(["sweep", str(path), "--store", str(store)]) == 0
     out = capsys.readouterr().out
     assert "4/rev vertical" in out and "nan" not in out and "Delta theta" not in out
 
@@ -197,7 +197,7 @@ def test_store_without_meta_is_another_definition(done, client, tmp_path):
 def test_second_run_on_a_locked_store_exits_2(done, capsys):
     _, path, store = done
     with store_lock(store):
-        assert main(["sweep", str(path), "-o", str(store)]) == 2
+        assert main(["sweep", str(path), "--store", str(store)]) == 2
     captured = capsys.readouterr()
     assert captured.out == "" and "in use by another rotorlab sweep" in captured.err
     assert "--wait" in captured.err and "Traceback" not in captured.err
@@ -216,7 +216,7 @@ def test_wait_waits_for_the_holder(done, capsys):
     t.start()
     held.wait()
     t0 = time.perf_counter()
-    assert main(["sweep", str(path), "-o", str(store), "--wait"]) == 0
+    assert main(["sweep", str(path), "--store", str(store), "--wait"]) == 0
     assert time.perf_counter() - t0 >= 1.0
     t.join()
 
@@ -255,7 +255,7 @@ def _fails(capsys, argv, *needles):
 def test_garbage_file_is_not_a_store(done, tmp_path, capsys):
     store = tmp_path / "g.sqlite"
     store.write_bytes(os.urandom(3000))
-    _fails(capsys, ["sweep", str(done[1]), "-o", str(store)], str(store), "not a sweep store")
+    _fails(capsys, ["sweep", str(done[1]), "--store", str(store)], str(store), "not a sweep store")
     assert store.stat().st_size == 3000
 
 
@@ -263,7 +263,7 @@ def test_truncated_store_is_reported(done, tmp_path, capsys):
     path, store = _copy(done, tmp_path)
     with open(store, "r+b") as f:
         f.truncate(store.stat().st_size // 2)
-    _fails(capsys, ["sweep", str(path), "-o", str(store)], str(store), "damaged or truncated")
+    _fails(capsys, ["sweep", str(path), "--store", str(store)], str(store), "damaged or truncated")
 
 
 def _make_read_only(folder: Path) -> str:
@@ -292,7 +292,7 @@ def test_read_only_store_and_folder(done, tmp_path, capsys):
     shutil.copy(done[2], ro / "s.sqlite")
     how = _make_read_only(ro)
     try:
-        _fails(capsys, ["sweep", str(done[1]), "-o", str(ro / "s.sqlite")], "cannot be written")
+        _fails(capsys, ["sweep", str(done[1]), "--store", str(ro / "s.sqlite")], "cannot be written")
     finally:
         _undo_read_only(ro, how)
 
@@ -324,7 +324,7 @@ def test_full_disk_says_so_and_keeps_the_store(done, client, tmp_path, monkeypat
     real = sqlite3.connect
     monkeypatch.setattr(sqlite3, "connect", lambda *a, **k: _FullDisk(real(*a, **k)))
     address = client.scheduler.address
-    _fails(capsys, ["sweep", str(path), "-o", str(store), "--scheduler", address],
+    _fails(capsys, ["sweep", str(path), "--store", str(store), "--scheduler", address],
            str(store), "the disk is full", "resume")  # fmt: skip
     monkeypatch.undo()
     assert _rows(store) == []  # readable, and nothing half-written
@@ -350,7 +350,7 @@ def test_damaged_row_is_skipped_with_a_warning_and_recomputed(done, client, tmp_
 def test_unreachable_scheduler_fails_fast_naming_it(done, tmp_path, capsys):
     path = _write(tmp_path, done[1].read_text())
     t0 = time.perf_counter()
-    _fails(capsys, ["sweep", str(path), "-o", str(tmp_path / "u.sqlite"), "--scheduler",
+    _fails(capsys, ["sweep", str(path), "--store", str(tmp_path / "u.sqlite"), "--scheduler",
                     "tcp://127.0.0.1:9"], "tcp://127.0.0.1:9", "cannot reach")  # fmt: skip
     assert time.perf_counter() - t0 < 15
 
@@ -374,10 +374,10 @@ def test_optimize_is_validated_before_the_sweep(tmp_path, capsys, old, new, n, m
     store = tmp_path / "o.sqlite"
     if n == "0":  # refused by the option's type, before the command runs
         with pytest.raises(SystemExit) as exc:
-            main(["sweep", str(path), "-o", str(store), "--optimize", n])
+            main(["sweep", str(path), "--store", str(store), "--optimize", n])
         assert exc.value.code == 2 and "--optimize" in capsys.readouterr().err
     else:
-        _fails(capsys, ["sweep", str(path), "-o", str(store), "--optimize", n], message)
+        _fails(capsys, ["sweep", str(path), "--store", str(store), "--optimize", n], message)
     assert not store.exists()  # nothing computed
 
 
@@ -388,12 +388,12 @@ def test_someone_elses_sqlite_file_is_left_alone(done, tmp_path, capsys):
     db.commit()
     db.close()
     before = store.read_bytes()
-    _fails(capsys, ["sweep", str(done[1]), "-o", str(store)], "not a sweep store", "photos")
+    _fails(capsys, ["sweep", str(done[1]), "--store", str(store)], "not a sweep store", "photos")
     assert store.read_bytes() == before
 
 
 def test_plot_to_a_file_is_refused_first(done, tmp_path, capsys):
     (tmp_path / "f").write_text("")
-    _fails(capsys, ["sweep", str(done[1]), "-o", str(tmp_path / "p.sqlite"), "--plot",
+    _fails(capsys, ["sweep", str(done[1]), "--store", str(tmp_path / "p.sqlite"), "--plot",
                     str(tmp_path / "f")], "--plot", "must be a folder")  # fmt: skip
     assert not (tmp_path / "p.sqlite").exists()

@@ -80,12 +80,13 @@ def test_modes_rejects_bad_speed(capsys):
 
 
 def test_fanplot_writes_png_and_json(tmp_path, capsys):
-    png, js = tmp_path / "fan.png", tmp_path / "fan.json"
-    assert (
-        main(["fanplot", "bo105-baseline", "-o", str(png), "--points", "7", "--json", str(js)]) == 0
-    )
+    png = tmp_path / "fan.png"
+    assert main(["fanplot", "bo105-baseline", "--plot", str(tmp_path), "--points", "7",
+                 "--json"]) == 0  # fmt: skip
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20_000
-    data = json.loads(js.read_text())
+    out = capsys.readouterr()
+    assert f"wrote {png}" in out.err  # stdout holds the JSON alone
+    data = json.loads(out.out)
     assert len(data["omega_rad_s"]) == 7 and data["omega_rad_s"][0] == 0.0
     # Frequencies of every tracked mode grow with rotor speed (centrifugal stiffening).
     for mode in data["modes"]:
@@ -166,7 +167,7 @@ def test_stability_sweep_plot(tmp_path, capsys):
         "--method",
         "mbc",
     ]
-    args += ["--plot", str(png)]
+    args += ["--plot", str(tmp_path)]
     assert main(args) == 0
     assert png.read_bytes()[:4] == b"\x89PNG"
     assert "mu = 0.200" in capsys.readouterr().out
@@ -192,9 +193,8 @@ def test_morph_cli_overrides_and_plot(tmp_path, capsys):
 
 
 def test_morph_stability_needs_thrust(capsys):
-    with pytest.raises(SystemExit) as exc:
-        main(["morph", "bo105-smart", "--stability"])
-    assert exc.value.code == 2 and "needs --thrust" in capsys.readouterr().err
+    assert main(["morph", "bo105-smart", "--stability"]) == 2
+    assert "needs --thrust" in capsys.readouterr().err
 
 
 def test_stability_with_dynamic_inflow_cli(capsys):
@@ -205,20 +205,9 @@ def test_stability_with_dynamic_inflow_cli(capsys):
     data = json.loads(capsys.readouterr().out)["cases"][0]
     assert data["dynamic_inflow"] is True and len(data["inflow_modes"]) >= 1
     capsys.readouterr()
-    with pytest.raises(SystemExit) as exc:
-        main(
-            [
-                "stability",
-                "bo105-baseline",
-                "--mu",
-                "0.1",
-                "--thrust",
-                "25000",
-                "--inflow-dynamics",
-                "pitt-peters",
-            ]
-        )
-    assert exc.value.code == 2 and "method mbc" in capsys.readouterr().err
+    assert main(["stability", "bo105-baseline", "--mu", "0.1", "--thrust", "25000",
+                 "--inflow-dynamics", "pitt-peters"]) == 2  # fmt: skip
+    assert "method mbc" in capsys.readouterr().err
 
 
 def test_articulated_example_trims_and_is_stable_from_the_cli(capsys):
@@ -271,8 +260,17 @@ def test_describe_starts_without_scipy_numba_or_matplotlib():
 
 def test_fanplot_progress_in_a_log_has_no_carriage_returns(tmp_path, capsys):
     # stderr is captured (not a terminal): plain lines a log can read
-    png = tmp_path / "fan.png"
-    assert main(["fanplot", "bo105-baseline", "-o", str(png), "--points", "5",
+    assert main(["fanplot", "bo105-baseline", "--plot", str(tmp_path), "--points", "5",
                  "--n-flap", "3", "--n-lag", "3", "--n-torsion", "2"]) == 0  # fmt: skip
     err = capsys.readouterr().err
     assert "\r" not in err and "rotor speed 5/5" in err
+
+
+def test_mbc_in_forward_flight_says_why_it_can_differ_from_floquet(capsys):
+    """Issue: at mu = 0.25 Floquet's and MBC's least-damped modes differ, with no note why."""
+    small = ["--harmonics", "4", "--n-flap", "3", "--n-lag", "3", "--n-torsion", "2"]
+    base = ["stability", "bo105-baseline", "--thrust", "25000", *small, "--method", "mbc"]
+    assert main([*base, "--mu", "0.25", "--shaft-deg", "4"]) == 0
+    assert "MBC averages the periodic terms out" in capsys.readouterr().out
+    assert main([*base, "--mu", "0"]) == 0  # hover: the two agree, no note
+    assert "MBC averages" not in capsys.readouterr().out

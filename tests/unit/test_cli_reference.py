@@ -5,7 +5,7 @@ import shlex
 import pytest
 from scripts.cli_reference import DOC, EXAMPLES, commands, main, render
 
-from rotorlab.cli import _build_parser
+from rotorlab.cli import build_parser
 
 
 def test_committed_page_is_the_scripts_output():
@@ -18,7 +18,7 @@ def test_committed_page_is_the_scripts_output():
 
 def test_every_command_has_its_help_and_one_example():
     text = render()
-    parser = _build_parser()
+    parser = build_parser()
     for name, (_, sub) in commands(parser).items():
         assert f"## rotorlab {name}\n" in text
         assert f"$ {EXAMPLES[name][0]}\n" in text
@@ -29,7 +29,7 @@ def test_every_command_has_its_help_and_one_example():
 def test_example_is_a_valid_command_line(name):
     argv = shlex.split(EXAMPLES[name][0])
     assert argv[:2] == ["rotorlab", name]
-    args = _build_parser().parse_args(argv[1:])  # exits 2 on an unknown or bad option
+    args = build_parser().parse_args(argv[1:])  # exits 2 on an unknown or bad option
     assert args.command == name
 
 

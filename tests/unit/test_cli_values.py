@@ -67,15 +67,14 @@ def test_bad_value_is_exit_2_naming_the_option(argv, option, capsys):
     assert out == ""  # no partial output
 
 
-def test_fanplot_into_a_missing_folder_is_exit_2_and_writes_nothing(tmp_path, capsys):
-    target = tmp_path / "missing" / "fan.png"
-    code, err, _ = _exit_and_err(["fanplot", "bo105-baseline", "-o", str(target)], capsys)
-    assert code == 2 and "--output" in err and "does not exist" in err
-    code, err, _ = _exit_and_err(
-        ["fanplot", "bo105-baseline", "-o", str(tmp_path / "f.png"), "--json", str(target)],
-        capsys,
-    )
-    assert code == 2 and "--json" in err
+def test_retired_output_options_are_exit_2_naming_their_successor(tmp_path, capsys):
+    """``-o`` was a PNG for fanplot and a store for sweep: it now says what replaced it."""
+    for argv, new in ((["fanplot", "bo105-baseline", "-o", str(tmp_path / "f.png")], "--plot"),
+                      (["sweep", "smart-tip-mass", "-o", str(tmp_path / "s.sqlite")], "--store"),
+                      (["stability", "bo105-smart", "--mu", "0.1", "--thrust", "2e4", "--plot",
+                        str(tmp_path / "d.png")], "--plot")):  # fmt: skip
+        code, err, out = _exit_and_err(argv, capsys)
+        assert code == 2 and new in err and out == ""
     assert not list(tmp_path.iterdir())
 
 
@@ -149,7 +148,7 @@ def test_sweep_with_too_few_harmonics_is_refused_before_any_case(tmp_path, capsy
         '[[parameters]]\npath = "point_masses.M.mass"\nvalues = [0.5, 1.0]\n'
     )
     store = tmp_path / "low.sqlite"
-    code, err, _ = _exit_and_err(["sweep", str(sweep), "-o", str(store)], capsys)
+    code, err, _ = _exit_and_err(["sweep", str(sweep), "--store", str(store)], capsys)
     assert code == 2
     assert "harmonics" in err and "got 2" in err and "4 blades" in err and "at least 5" in err
     assert not store.exists()

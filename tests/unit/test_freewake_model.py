@@ -137,11 +137,10 @@ def test_cli_free_wake_trim_json_and_pictures(tmp_path, capsys):
 def test_cli_rejects_a_wake_step_that_does_not_fit(capsys):
     from rotorlab.cli import main
 
-    with pytest.raises(SystemExit) as exc:
-        main(["trim", "bo105-baseline", "--mu", "0.2", "--thrust", "25000", "--inflow",
-              "free-wake", "--wake-step", "7"])  # fmt: skip
+    assert main(["trim", "bo105-baseline", "--mu", "0.2", "--thrust", "25000", "--inflow",
+                 "free-wake", "--wake-step", "7"]) == 2  # fmt: skip
     err = capsys.readouterr().err
-    assert exc.value.code == 2 and "--wake-step" in err and "azimuth_step_deg" in err
+    assert "--wake-step" in err and "azimuth_step_deg" in err
 
 
 @pytest.mark.parametrize("mu", [0.0, 0.05])
@@ -157,10 +156,9 @@ def test_hover_and_low_speed_coupled_trim_is_refused(mu):
 def test_cli_refuses_a_hover_free_wake_trim(capsys):
     from rotorlab.cli import main
 
-    with pytest.raises(SystemExit) as exc:
-        main(["trim", "bo105-baseline", "--mu", "0", "--thrust", "25000", "--inflow",
-              "free-wake"])  # fmt: skip
-    assert exc.value.code == 2 and "needs --mu >= 0.1 (got 0)" in capsys.readouterr().err
+    assert main(["trim", "bo105-baseline", "--mu", "0", "--thrust", "25000", "--inflow",
+                 "free-wake"]) == 2  # fmt: skip
+    assert "needs --mu >= 0.1 (got 0)" in capsys.readouterr().err
 
 
 def test_coupling_settings_validate_min_advance_ratio():

@@ -49,9 +49,8 @@ def test_values_that_hung_or_overflowed_are_refused(argv, option, capsys):
         (["trim", "bo105-baseline", "--mu", "0.1", "--harmonics", "5", "--thrust", "2e4",
           "--plot", "/proc/rotorlab-x", "--json"], "--plot"),
         (["stability", "bo105-smart", "--mu", "0.1", "--thrust", "2e4", "--plot",
-          "/proc/d.png"], "--plot"),
-        (["fanplot", "bo105-smart", "-o", "fan.txt"], "unknown image format"),
-        (["fanplot", "bo105-smart", "-o", "/proc/x.png"], "cannot be written"),
+          "/proc/d"], "--plot"),
+        (["fanplot", "bo105-smart", "--plot", "/proc/x"], "--plot /proc/x"),
     ],
 )  # fmt: skip
 def test_outputs_are_checked_before_any_work(argv, needle, capsys, tmp_path, monkeypatch):

@@ -59,17 +59,17 @@ def commands(tmp: Path) -> dict:
         "validate": ["validate", "hart2"],
         "describe": ["describe", "bo105-smart"],
         "modes": ["modes", "hart2", *SMALL],
-        "fanplot": ["fanplot", "hart2", "-o", str(tmp / "fan.png"), "--points", "3", *SMALL],
+        "fanplot": ["fanplot", "hart2", "--plot", str(tmp), "--points", "3", *SMALL],
         "trim": ["trim", "bo105-baseline", *TRIM, *SMALL],
         "stability": ["stability", "bo105-baseline", *TRIM, *SMALL],
         "morph": ["morph", "bo105-smart-hover-morph", "--thrust", "25000"],
         "study": ["study", str(tmp / "study.toml"), "-o", str(tmp / "study"), "--workers", "1"],
-        "sweep": ["sweep", str(tmp / "sweep.toml"), "-o", str(tmp / "sweep.sqlite")],
+        "sweep": ["sweep", str(tmp / "sweep.toml"), "--store", str(tmp / "sweep.sqlite")],
     }  # fmt: skip
 
 
 def test_every_command_with_json_is_in_the_table(tmp_path):
-    from rotorlab.cli import _build_parser as build_parser
+    from rotorlab.cli import build_parser
 
     parser = build_parser()
     sub = next(a for a in parser._actions if a.dest == "command")

@@ -144,6 +144,14 @@ def format_stability(res, n_modes: int = 12, max_frequency: float = float("inf")
             f"  {m.label + ' ' + str(m.order):<12} {m.mbc!s:<13} {m.frequency_per_rev:11.4f} {m.frequency_hz:10.3f} "
             f"{m.real_part_per_s:10.4f} {m.real_part_per_rev:10.5f} {m.damping_ratio:8.4f}"
         )
+    if res.method == "mbc" and res.advance_ratio > 0:
+        lines.append(
+            "  note: MBC averages the periodic terms out (constant coefficients); in forward "
+            "flight its collective, cyclic and differential forms of one blade mode are damped "
+            "differently from one another and from Floquet's mode, so its least-damped mode "
+            "can be another one than Floquet's; --method floquet is exact for the periodic "
+            "system (docs/stability.md)"
+        )
     return "\n".join(lines)
 
 

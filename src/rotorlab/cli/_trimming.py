@@ -1,0 +1,99 @@
+"""What ``trim`` and ``stability`` share: the flight, target and trimmed response of the options."""
+
+from __future__ import annotations
+
+from ..errors import DefinitionError
+from ._options import fail, progress_line, structure_settings
+
+
+def inflow_model(args):
+    """Return the inflow model of ``--inflow`` (a free-wake trim starts from Drees)."""
+    from ..aero.inflow import LinearInflow, UniformInflow
+
+    kind = {"linear": "drees", "free-wake": "drees"}.get(args.inflow, args.inflow)
+    return UniformInflow() if kind == "uniform" else LinearInflow(kind)
+
+
+def trim_settings(args):
+    """Return the ``TrimSettings`` of ``--harmonics`` (exit 2 if refused)."""
+    from ..analyses.trim import TrimSettings
+
+    try:
+        return TrimSettings(harmonics=args.harmonics)
+    except ValueError as exc:
+        fail(f"--harmonics: {exc}")
+
+
+def trimmed(args, rotor, flight, target, progress=None):
+    """Trim with the chosen inflow: a TrimResult, or a FreeWakeTrimResult for free-wake."""
+    from ..analyses.trim import trim
+
+    settings = trim_settings(args)
+    if args.inflow != "free-wake":
+        return trim(
+            rotor, flight, target, structure=structure_settings(args),
+            inflow=inflow_model(args), settings=settings, progress=progress,
+        )  # fmt: skip
+    from ..aero.freewake.wake import FreeWakeSettings
+    from ..analyses.freewake import CouplingSettings, free_wake_trim
+
+    try:
+        wake = FreeWakeSettings(azimuth_step_deg=args.wake_step, free_turns=args.wake_turns)
+        wake.azimuths(rotor.rotor.number_of_blades)
+    except ValueError as exc:
+        fail(f"--wake-step/--wake-turns: {exc}")
+    if flight.advance_ratio < CouplingSettings().min_advance_ratio:
+        fail(
+            f"--inflow free-wake needs --mu >= {CouplingSettings().min_advance_ratio:g} "
+            f"(got {flight.advance_ratio:g}): in hover and at low speed the wake-trim coupling "
+            "converges to a spurious state or not at all (docs/freewake.md); use a linear inflow"
+        )
+    return free_wake_trim(
+        rotor, flight, target, structure=structure_settings(args), settings=settings,
+        wake=wake, progress=progress_line,
+    )  # fmt: skip
+
+
+def flight(mu, shaft_deg, hhc=(), harmonics=None):
+    """Build the flight condition; a bad value exits 2 naming ``--mu``, ``--shaft-deg``, ``--hhc``.
+
+    ``harmonics``: the harmonic balance's count, which bounds the ``--hhc`` harmonics.
+    """
+    from ..analyses.trim import check_hhc_harmonics, flight_condition
+
+    def option(path):
+        if path.startswith("higher_harmonic_pitch") or path.startswith("flight.higher"):
+            return "--hhc" + (" (with --harmonics)" if path.startswith("flight.") else "")
+        return {"advance_ratio": "--mu", "shaft_tilt_deg": "--shaft-deg"}.get(path, path)
+
+    try:
+        condition = flight_condition(mu, shaft_deg, hhc)
+        if harmonics is not None:
+            check_hhc_harmonics(condition, harmonics)
+        return condition
+    except DefinitionError as exc:
+        fail("; ".join(f"{option(p.path)}: got {p.value!r}: {p.message}"
+                       for p in exc.problems))  # fmt: skip
+
+
+def target(kind, options: str, **values):
+    """Build a trim target; a bad value exits 2 naming the options that set it."""
+    from pydantic import ValidationError
+
+    try:
+        return kind(**values)
+    except ValidationError as exc:
+        fail(f"{options}: " + "; ".join(
+            f"{'.'.join(map(str, e['loc']))} = {e.get('input')!r}: {e['msg']}"
+            for e in exc.errors()))  # fmt: skip
+
+
+def wind_tunnel_target(args):
+    """Return the wind-tunnel target of ``--thrust/--roll-moment/--pitch-moment``."""
+    from ..definition.flight import WindTunnelTrim
+
+    if args.thrust is None or not args.thrust > 0:
+        fail("--thrust (N, > 0) is required for a wind-tunnel trim")
+    return target(WindTunnelTrim, "--thrust/--roll-moment/--pitch-moment",
+                  thrust=args.thrust, roll_moment=args.roll_moment,
+                  pitch_moment=args.pitch_moment)  # fmt: skip

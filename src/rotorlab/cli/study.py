@@ -1,0 +1,133 @@
+"""``study``: a whole study file, its results and report."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from . import _types as t
+from ._options import finish
+
+
+def register(sub) -> None:
+    """Add ``study`` to the sub-parsers ``sub``."""
+    p = sub.add_parser(
+        "study",
+        help="run a whole study (default: the seed's forward-flight study) and write its report",
+        description="""
+        Run a study file or bundled study: every case in parallel (one worker per core),
+        then write DIR/results.json (every number, units in the names), CSV tables,
+        figures/ (controls, tip deflections, 4/rev hub loads, blade properties) and
+        DIR/report.html, a self-contained page (for the seed's own study, with the
+        seed-claims table). Bundled studies: seed-forward-flight (baseline vs smart, mu
+        0.15 and 0.25, linear and free-wake inflow, trim + tip deflections + hub loads +
+        three lowest dampings) and seed-hover-morphing (the seed's section 2); hart2-bl,
+        hart2-mn, hart2-mv (the HART II model rotor's baseline and 3/rev HHC cases
+        against its measured airloads at 0.87 R and tip deflections: validation.csv and
+        a measured-vs-computed report section). Progress goes to stderr. DIR is checked
+        first and replaced whole at the end (a non-empty folder that is not a study
+        output needs --overwrite); Ctrl-C or SIGTERM stops the workers and writes the
+        finished cases as a partial study (exit 130 or 143).
+    """,
+    )
+    p.add_argument("study", nargs="?", default="seed-forward-flight",
+                   help="study file or bundled study name (default seed-forward-flight)")  # fmt: skip
+    p.add_argument("-o", "--output", metavar="DIR", help="output folder (default study-NAME)")
+    p.add_argument("--workers", type=t.int_range(1, t.MAX_WORKERS), metavar="N",
+                   help="worker processes (default: the cores)")  # fmt: skip
+    p.add_argument("--report-only", action="store_true",
+                   help="rebuild the CSV, figures and report from DIR/results.json without running")  # fmt: skip
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace DIR even when it is not empty and holds no earlier study "
+                   "output (everything in it is removed)")  # fmt: skip
+    finish(p, run, json_help="print a summary as JSON: cases, failures, seed claims, the files "
+           "written (every number is in DIR/results.json)")  # fmt: skip
+
+
+def _summary(study, results, written) -> dict:
+    """Return the ``--json`` summary of a finished study (docs/json-output.md)."""
+    claims = results.get("seed_claims", [])
+    return {
+        "study": study.name, "cases": len(results["cases"]),
+        "failed_cases": len(results.get("failed_cases", [])),
+        "wall_time_s": results["wall_time_s"], "interrupted": bool(results.get("interrupted")),
+        "seed_claims": ({"agree": sum(1 for c in claims if c["agrees"]), "total": len(claims)}
+                        if claims else None),
+        "written": {"results": str(written["results"]), "report": str(written["report"]),
+                    "csv": [str(p) for p in written["csv"]],
+                    "figures": [str(p) for p in written["figures"]]},
+    }  # fmt: skip
+
+
+def _read_results(path: Path):
+    """Return a study's ``results.json`` for ``--report-only``, or ``None`` (said on stderr)."""
+    try:
+        results = json.loads(path.read_text(encoding="utf-8"))
+        if not isinstance(results, dict) or "cases" not in results:
+            raise ValueError("not a study's results (no 'cases')")
+    except (OSError, ValueError) as exc:
+        print(f"error: --report-only cannot read {path}: {exc}", file=sys.stderr)
+        return None
+    return results
+
+
+def run(args) -> int:
+    """Run ``rotorlab study``."""
+    from ..analyses.study import run_study
+    from ..definition.study import load_study
+    from ..results import study_output
+    from ..results.study_report import write_outputs
+
+    study, base = load_study(args.study, allow_outside=args.allow_outside_paths)
+    out = Path(args.output or f"study-{study.name}")
+    try:
+        # before any case runs: a bad destination must not cost the run
+        study_output.check_destination(out, overwrite=args.overwrite,
+                                       report_only=args.report_only)  # fmt: skip
+    except study_output.OutputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if args.report_only:
+        results = _read_results(out / "results.json")
+        if results is None:
+            return 2
+    else:
+        results = run_study(study, base, workers=args.workers,
+                            allow_outside=args.allow_outside_paths)  # fmt: skip
+    try:
+        if args.report_only:
+            written = study_output.rewrite_report(results, out, write_outputs)
+        else:
+            written = study_output.write_atomically(results, out, write_outputs)
+    except study_output.OutputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"error: interrupted while writing; {out} is unchanged", file=sys.stderr)
+        return 130
+    summary = _summary(study, results, written)
+    n_failed = summary["failed_cases"]
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(f"study {study.name}: {summary['cases']} cases in "
+              f"{results['wall_time_s']:.1f} s"
+              + (f", {n_failed} FAILED (see the report)" if n_failed else ""))  # fmt: skip
+        if summary["seed_claims"]:
+            agree, total = summary["seed_claims"]["agree"], summary["seed_claims"]["total"]
+            print(f"seed claims: {agree} of {total} agree (table in the report)")
+        print(f"wrote {written['results']}, {len(written['csv'])} CSV tables, "
+              f"{len(written['figures'])} figures, {written['report']}")  # fmt: skip
+    if results.get("interrupted"):
+        done, total = results["tasks_finished"], results["tasks_total"]
+        print(f"INTERRUPTED ({results['interrupted_by']}): {done} of {total} tasks finished; "
+              f"{out} holds the partial study", file=sys.stderr)  # fmt: skip
+        signum = results.get("interrupted_signal")
+        return 128 + signum if signum else 1
+    if n_failed and not results["cases"]:  # nothing converged: say so in the status too
+        first = results["failed_cases"][0]
+        print(f"error: every case failed; the first: {first.get('rotor')} "
+              f"{first.get('inflow', '')}: {first.get('error')}", file=sys.stderr)  # fmt: skip
+        return 3
+    return 0
