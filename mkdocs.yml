@@ -39,6 +39,7 @@ nav:
   - Theory and verification:
       - Blade structure: structure.md
       - Forward flight: forward-flight.md
+      - Unsteady aerodynamics: aerodynamics.md
       - Stability: stability.md
       - Free vortex wake: freewake.md
       - Smart device: smart-device.md
