@@ -36,7 +36,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from rotorlab.analyses.claims import CLAIMS_DOC, DAMPING_DOC, LOADS_DOC
+from rotorlab.analyses.claims import CLAIMS_DOC, DAMPING_DOC, LOADS_DOC, format_value
 from rotorlab.analyses.seed_tables import SEED_TABLE_NUMBER
 from rotorlab.results.study_report import (
     _cases_at,
@@ -75,14 +75,6 @@ def end_marker(name: str) -> str:
 
 
 # --- the blocks ---------------------------------------------------------------------------
-def _number(v) -> str:
-    if isinstance(v, list | tuple):
-        return " / ".join(_number(x) for x in v)
-    if isinstance(v, float):
-        return f"{v:.3g}" if abs(v) >= 0.01 else f"{v:.2g}"
-    return str(v)
-
-
 def _short(label: str) -> str:
     """Return a claim's case label in short form ("mu 0.15 free-wake" -> "0.15 FW")."""
     parts = [_INFLOW.get(p, p) for p in label.split() if p != "mu"]
@@ -123,7 +115,8 @@ def render_claims(results: dict) -> str:
     ]
     for c in claims:
         values = sorted(c["values"].items(), key=lambda kv: kv[0].replace("free-wake", "~"))
-        numbers = "; ".join(f"{_short(k)}: {_number(v)}" for k, v in values)
+        numbers = "; ".join(f"{_short(k)}: {format_value(c.get('key', ''), v)}"
+                            for k, v in values)
         meaning, unit = c.get("meaning", ""), c.get("unit", "")
         if unit and not all(u.strip() in meaning for u in unit.split(",")):
             meaning += f", {unit}"
@@ -135,8 +128,9 @@ def render_claims(results: dict) -> str:
         rows.append("| " + " | ".join(_cell(x) for x in cells) + " |")
     rows += [
         "",
-        "`0.15 lin` is mu = 0.15 with linear inflow, `FW` the free wake; `a / b` a pair in "
-        "the order the number's description gives.",
+        "`0.15 lin` is mu = 0.15 with linear inflow, `FW` the free wake; `1.09x` is smart / "
+        "baseline (a ratio), `-14 %` the change from the baseline; a value of two parts "
+        "names each.",
     ]
     return "\n".join(rows)
 

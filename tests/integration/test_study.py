@@ -83,15 +83,29 @@ def test_report_is_self_contained(smoke_study):
 
 
 def test_claims_table_and_csv_carry_unit_meaning_and_explanation(smoke_study):
-    """Statement, seed's value, ours, unit, meaning, verdict, explanation: page and CSV."""
+    """Statement, seed's value, ours with units, meaning, verdict, explanation: page and CSV."""
+    from rotorlab.analyses.claims import format_value
+
     rows = list(csv.DictReader((smoke_study / "seed_claims.csv").open()))
     assert len(rows) == 11
     assert {"claim", "seed_value", "measured", "unit", "meaning", "agrees", "link"} <= set(rows[0])
     assert all(r["unit"] and r["meaning"] and r["link"].startswith("docs/study.md#") for r in rows)
     page = (smoke_study / "report.html").read_text()
-    for head in ("seed's value", "unit", "what the number is", "verdict", "explanation"):
-        assert head in page, head
+    for head in ("seed&#x27;s value", "this run, per flight and inflow", "what the number is",
+                 "verdict", "explained"):  # fmt: skip
+        assert head in page or head.replace("&#x27;", "'") in page, head
     assert "docs/study.md#damping-units" in page
+    # every value with its unit: a ratio "1.09x", never the bare "+1.09" of before
+    res = json.loads((smoke_study / "results.json").read_text())
+    oop = next(c for c in res["seed_claims"] if c["key"] == "out_of_plane_4rev")
+    v = oop["values"]["mu 0.25 linear"]
+    assert f"mu 0.25 linear:</small> {v:.2f}x" in page
+    assert f"{v:+.3g}" not in page.split("Seed claims vs this run")[1].split("<h2>")[0]
+    pair = next(c for c in res["seed_claims"] if c["key"] == "damping_masses")
+    assert format_value("damping_masses", pair["values"]["mu 0.15 linear"]) in page
+    assert "smart " in format_value("damping_masses", pair["values"]["mu 0.15 linear"])
+    # the claims come before the per-flight figures (the screenshot shows them)
+    assert page.index("Seed claims vs this run") < page.index("<h2>mu = 0.15</h2>")
 
 
 def test_damping_table_in_the_seeds_layout_and_units(smoke_study):

@@ -116,3 +116,33 @@ def test_free_wake_doubling_is_judged_apart_from_the_order():
     ])  # fmt: skip
     assert v["Linear inflow predicts lower dampings than the free wake"] is True
     assert v["The free wake roughly doubles the lowest damping"] is False
+
+
+def test_every_measured_value_reads_with_its_unit():
+    """Each per-case value of ``measured`` carries its unit; a pair names both of its parts.
+
+    The seed's pattern at mu 0.25: an out-of-plane ratio of 40/10 reads "4.00x", the lag
+    change of -20 -> -26 mm "+30 %", the damping pair "smart -0.250 1/s, baseline
+    -0.300 1/s" (not a bare "+4", "+30" or "-0.25, -0.3").
+    """
+    from rotorlab.analyses.claims import SHOW, format_value
+
+    cases = [
+        _case("b", -0.020, 0.040, 10.0, damping=-0.30),
+        _case("s", -0.026, 0.052, 40.0, fip=90.0, mip=105.0, damping=-0.25),
+        _case("b", -0.020, 0.040, 10.0, damping=-0.60, inflow="free-wake"),
+        _case("s", -0.026, 0.052, 40.0, fip=90.0, mip=105.0, damping=-0.50, inflow="free-wake"),
+    ]  # fmt: skip
+    claims = {c["key"]: c for c in seed_claims({"cases": cases})}
+    assert set(claims) == set(SHOW)
+    for key, c in claims.items():
+        for part in c["measured"].split("; "):
+            _, _, value = part.partition(": ")
+            assert value.endswith(("x", " %", " deg", " 1/s")), (key, part)
+    assert "mu 0.25 linear: 4.00x" in claims["out_of_plane_4rev"]["measured"]
+    assert "mu 0.25 linear: +30 %" in claims["lag_mean"]["measured"]
+    assert "mu 0.25 linear: smart -0.250 1/s, baseline -0.300 1/s" in (
+        claims["damping_masses"]["measured"])
+    assert format_value("torsion", [0.247, -6.67]) == "mean +0.25 deg, amplitude -6.7 %"
+    assert format_value("damping_free_wake", 2.0) == "2.00x"
+    assert format_value("a later claim", 0.5) == "+0.5"  # no format: the plain number

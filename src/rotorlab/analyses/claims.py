@@ -10,7 +10,9 @@ seed's value (``seed_value``), ours (``measured``, ``values``), the ``unit`` and
 number is (``meaning``: "smart / baseline", "smart minus baseline, deg"), the verdict
 (``agrees``, judged by ``band``) and ``link``: where the explanation is, a path in the
 project's documentation with its section anchor (the report lives in an output folder,
-so it shows the reference as text).
+so it shows the reference as text).  ``measured`` reads each value with its unit
+(``format_value``: a ratio "0.78x", a change "-14 %", a pair's parts named, "smart -0.212
+1/s, baseline -0.387 1/s").
 
 ``distance`` says how far a claim is from its band, in units of the band (0 inside; ratios
 on a log scale), the largest over the flights and inflows: summed over the claims it is
@@ -66,7 +68,7 @@ def _claim(key, claim, seed, pairs, measure, judge, band, *, seed_value, unit, m
     return {
         "claim": claim,
         "seed": seed,
-        "measured": "; ".join(f"{label}: {_fmt(v)}" for label, v in values),
+        "measured": "; ".join(f"{label}: {format_value(key, v)}" for label, v in values),
         "values": {label: v for label, v in values},
         "agrees": bool(agrees),
         "band": band,
@@ -99,8 +101,46 @@ def claims_misfit(claims: list[dict]) -> float:
     return float(sum(c["distance"] for c in claims if c["distance"] is not None))
 
 
+# How each claim's number reads, with its unit: one (name, format) per part of the value
+# (a pair is two parts, each named).  ``x`` after a ratio, ``%`` after a change.
+SHOW = {
+    "trim": ((None, "{:.2f} deg"),),
+    "lag_mean": ((None, "{:+.0f} %"),),
+    "flap_amplitude": ((None, "{:+.0f} %"),),
+    "torsion": (("mean", "{:+.2f} deg"), ("amplitude", "{:+.1f} %")),
+    "flap_phase": ((None, "{:+.1f} deg"),),
+    "in_plane_4rev": ((None, "{:.2f}x"),),
+    "out_of_plane_4rev": ((None, "{:.2f}x"),),
+    "moments_4rev": ((None, "{:.2f}x"),),
+    "damping_masses": (("smart", "{:.3f} 1/s"), ("baseline", "{:.3f} 1/s")),
+    "damping_inflow": (("linear", "{:.3f} 1/s"), ("free wake", "{:.3f} 1/s")),
+    "damping_free_wake": ((None, "{:.2f}x"),),
+}
+
+
+def format_value(key: str, v) -> str:
+    """Return a claim's measured value as it reads: unit attached, each part of a pair named.
+
+    ``format_value("out_of_plane_4rev", 0.784)`` is ``"0.78x"``, ``format_value("torsion",
+    (0.247, -6.67))`` is ``"mean +0.25 deg, amplitude -6.7 %"``.  A key without a format
+    (a claim added later) gives the plain number.
+    """
+    parts = v if isinstance(v, list | tuple) else [v]
+    show = SHOW.get(key)
+    if show is None or len(show) != len(parts):
+        return _fmt(v)
+    return ", ".join(("" if name is None else f"{name} ") + _number(form, x)
+                     for (name, form), x in zip(show, parts, strict=True))  # fmt: skip
+
+
+def _number(form, x):
+    if not isinstance(x, int | float) or not math.isfinite(x):
+        return str(x)
+    return form.format(x)
+
+
 def _fmt(v):
-    if isinstance(v, tuple):
+    if isinstance(v, list | tuple):
         return ", ".join(_fmt(x) for x in v)
     return f"{v:+.3g}" if isinstance(v, float) else str(v)
 
@@ -134,7 +174,7 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: v < 0.5,
             "largest control change < 0.5 deg",
-            seed_value="about 0",
+            seed_value="about 0 deg",
             unit="deg",
             meaning="largest |smart - baseline| of the three controls, deg",
             link=CLAIMS_DOC,
@@ -150,7 +190,7 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: 15 <= v <= 45,
             "change of the mean tip lag magnitude in +15 .. +45 %",
-            seed_value="+30",
+            seed_value="+30 %",
             unit="%",
             meaning="|smart| / |baseline| - 1 of the mean tip lag, %",
             link=LOADS_DOC,
@@ -166,7 +206,7 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: 15 <= v <= 45,
             "change of the tip flap half peak-to-peak in +15 .. +45 %",
-            seed_value="+30",
+            seed_value="+30 %",
             unit="%",
             meaning="smart / baseline - 1 of the tip flap amplitude, %",
             link=LOADS_DOC,
@@ -186,7 +226,7 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: abs(v[0]) < 0.1 and abs(v[1]) < 10,
             "tip twist mean within 0.1 deg and amplitude within 10 %",
-            seed_value="0, 0",
+            seed_value="mean 0 deg, amplitude 0 %",
             unit="deg, %",
             meaning="tip twist mean: smart - baseline, deg; amplitude: smart / baseline - 1, %",
             link=LOADS_DOC,
@@ -202,7 +242,7 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: abs(v) < 10,
             "1/rev tip flap phase within 10 deg",
-            seed_value="0",
+            seed_value="0 deg",
             unit="deg",
             meaning="smart - baseline 1/rev tip flap phase, deg",
             link=CLAIMS_DOC,
@@ -218,7 +258,7 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: 0.8 <= v < 1.0,
             "smart / baseline in [0.8, 1.0)",
-            seed_value="slightly below 1",
+            seed_value="slightly below 1x",
             unit="ratio",
             meaning="smart / baseline 4/rev in-plane hub force",
             link=LOADS_DOC,
@@ -235,7 +275,7 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: 3.0 <= v <= 5.0,
             "smart / baseline in [3, 5]",
-            seed_value="4",
+            seed_value="4x",
             unit="ratio",
             meaning="smart / baseline 4/rev out-of-plane hub force",
             link=LOADS_DOC,
@@ -251,7 +291,7 @@ def seed_claims(results: dict) -> list[dict]:
             ),
             lambda v: 0.8 <= v <= 1.25,
             "smart / baseline in [0.8, 1.25]",
-            seed_value="about 1",
+            seed_value="about 1x",
             unit="ratio",
             meaning="smart / baseline 4/rev in-plane hub moment",
             link=LOADS_DOC,
@@ -306,7 +346,7 @@ def seed_claims(results: dict) -> list[dict]:
             lambda lin, fw: _least(fw) / _least(lin),
             lambda v: 1.5 <= v <= 3.0,
             "free wake / linear least-damped real part in [1.5, 3]",
-            seed_value=f"{min(_seed_row1_ratios()):.2f} .. {max(_seed_row1_ratios()):.2f}",
+            seed_value=f"{min(_seed_row1_ratios()):.2f}x .. {max(_seed_row1_ratios()):.2f}x",
             unit="ratio",
             meaning="free wake / linear least-damped real part, per rotor and flight",
             link=DAMPING_DOC,

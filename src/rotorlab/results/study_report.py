@@ -264,7 +264,7 @@ h1{font-size:1.5em} h2{font-size:1.2em;border-bottom:1px solid #ccc;margin-top:2
 table{border-collapse:collapse;margin:1em 0;font-size:0.85em}
 td,th{border:1px solid #bbb;padding:3px 7px;text-align:right}
 th{background:#eee} td.l,th.l{text-align:left}
-small{color:#555} .yes{background:#dfd} .no{background:#fdd} .na{background:#eee}
+small{color:#555} .v{white-space:nowrap} .yes{background:#dfd} .no{background:#fdd} .na{background:#eee}
 figure{margin:1em 0} figcaption{font-size:0.9em;color:#444}
 img{max-width:100%}
 """
@@ -411,6 +411,9 @@ def render_html(results: dict, folder: Path, figures: dict[str, Path]) -> str:
             [[f["advance_ratio"], f["shaft_tilt_deg"], t["thrust"], t["roll_moment"],
               t["pitch_moment"], ", ".join(d["inflows"])] for f in d["flights"]], left=0,
         ))  # fmt: skip
+        if "seed_claims" in results:  # only a study that declares the seed's claims
+            out.append("<h2>Seed claims vs this run</h2>")
+            out.append(_claims_table(results["seed_claims"], _rotor_names(results)))
         for mu, _ in _flights(results):
             cases = _cases_at(results, mu)
             tag = f"mu{mu:.2f}"
@@ -426,9 +429,6 @@ def render_html(results: dict, folder: Path, figures: dict[str, Path]) -> str:
                 out.append(_damping_table(cases, _rotor_names(results), seed))
         if validation_report.validation_cases(results):
             out.append(validation_report.html_section(results, figures, _img, _table))
-        if "seed_claims" in results:  # only a study that declares the seed's claims
-            out.append("<h2>Seed claims vs this run</h2>")
-            out.append(_claims_table(results["seed_claims"]))
     if results.get("failed_cases"):
         out.append("<h2>Failed cases</h2>")
         out.append(_table(["rotor", "advance ratio", "inflow", "error"],
@@ -555,25 +555,54 @@ def _damping_table(cases, rotors, seed: bool) -> str:
     return f"<table>{head1}{head2}{''.join(rows)}</table>{note}"
 
 
-def _claims_table(claims) -> str:
-    verdict = {True: ("yes", "agrees"), False: ("no", "disagrees"), None: ("na", "n/a")}
+def claim_values(c: dict) -> list[tuple[str, str]]:
+    """Return a claim's (case, value with its unit) pairs, linear inflow before the free wake.
+
+    Read from ``values`` (``rotorlab.analyses.claims.format_value``), so a stored
+    ``results.json`` renders the same; a claim without cases gives ``measured`` alone.
+    """
+    from ..analyses.claims import format_value
+
+    if not c.get("values"):
+        return [("", c["measured"])]
+    order = sorted(c["values"].items(), key=lambda kv: kv[0].replace("free-wake", "~"))
+    return [(label, format_value(c.get("key", ""), v)) for label, v in order]
+
+
+def _claims_table(claims, rotors) -> str:
+    """Return the seed-claims table: every value with its unit, every pair's parts named."""
+    verdict = {True: ("yes", "agrees"), False: ("no", "disagrees"), None: ("na", "not measured")}
     rows = []
     for c in claims:
         cls, word = verdict[c["agrees"]]
-        text = [f"{c['claim']}; the seed: {c['seed']}", c.get("seed_value", ""), c["measured"],
-                c.get("unit", ""), c.get("meaning", ""), c["band"]]  # fmt: skip
+        ours = "<br>".join(
+            '<span class="v">' + (f"<small>{html.escape(label)}:</small> " if label else "")
+            + f"{html.escape(v)}</span>"
+            for label, v in claim_values(c)
+        )
         rows.append(
             "<tr>"
-            + "".join(f'<td class="l">{html.escape(str(x))}</td>' for x in text)
-            + f'<td class="{cls}">{word}</td>'
-            + f'<td class="l"><code>{html.escape(c.get("link", ""))}</code></td></tr>'
+            + f'<td class="l">{html.escape(c["claim"])}<br><small>the seed: '
+            + f"{html.escape(c['seed'])}; explained in <code>"
+            + f"{html.escape(c.get('link', ''))}</code></small></td>"
+            + f'<td class="l">{html.escape(str(c.get("seed_value", "")))}</td>'
+            + f'<td class="l">{ours}</td>'
+            + f'<td class="l">{html.escape(c.get("meaning", ""))}</td>'
+            + f'<td class="l">{html.escape(c["band"])}</td>'
+            + f'<td class="{cls}">{word}</td></tr>'
         )
     head = "<tr>" + "".join(
         f"<th class='l'>{h}</th>"
-        for h in ("the seed's statement", "seed's value", "this run", "unit", "what the number is",
-                  "judged by")
-    ) + "<th>verdict</th><th class='l'>explanation</th></tr>"  # fmt: skip
-    return f"<table>{head}{''.join(rows)}</table>"
+        for h in ("the seed's statement (where it is explained)", "seed's value",
+                  "this run, per flight and inflow", "what the number is", "judged by")
+    ) + "<th>verdict</th></tr>"  # fmt: skip
+    agree = sum(1 for c in claims if c["agrees"] is True)
+    base, smart = [*rotors, "the first rotor", "the second rotor"][:2]
+    note = (f"<p><b>{agree} of {len(claims)} claims agree.</b> Baseline: {html.escape(base)}, "
+            f"smart: {html.escape(smart)}.  <i>1.09x</i> is smart / baseline (a ratio), "
+            "<i>-14 %</i> the change from the baseline, <i>deg</i> and <i>1/s</i> differences "
+            "or values in those units; a value of two parts names each.</p>")  # fmt: skip
+    return f"{note}<table>{head}{''.join(rows)}</table>"
 
 
 def write_outputs(results: dict, folder: str | Path) -> dict:
