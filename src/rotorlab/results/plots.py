@@ -143,10 +143,39 @@ def trim_plots(result, folder) -> list[Path]:
     return paths
 
 
-def stability_plot(results, path, n_modes: int = 6, max_frequency: float = float("inf")) -> Path:
-    """Damping (real part, 1/s) vs advance ratio and a root locus for the lowest modes.
+def _damping_axis(axis, values, which: str) -> None:
+    """Scale a damping-ratio axis (percent) so that a 0.1 % lag mode and a 20 % flap mode both read.
 
-    ``results``: StabilityResult objects at increasing advance ratios.
+    Logarithmic while every mode is damped; symmetric-logarithmic (linear within 0.1 %
+    of zero, the stability boundary drawn) as soon as one is not.  Ticks are plain
+    numbers (0.1, 0.2, 0.5, 1, 2, 5 ...).
+    """
+    from matplotlib import ticker
+
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    set_scale = axis.set_yscale if which == "y" else axis.set_xscale
+    ax_ = axis.yaxis if which == "y" else axis.xaxis
+    if v.size and v.min() > 0:
+        set_scale("log")
+        lo, hi = v.min() / 1.6, v.max() * 1.6
+        (axis.set_ylim if which == "y" else axis.set_xlim)(lo, hi)
+        ax_.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
+    else:
+        set_scale("symlog", linthresh=0.1)
+        (axis.axhline if which == "y" else axis.axvline)(0.0, color="k", lw=0.8)
+    ax_.set_minor_formatter(ticker.NullFormatter())
+    ax_.set_major_formatter(ticker.FuncFormatter(lambda x, _: f"{x:g}"))
+
+
+def stability_plot(results, path, n_modes: int = 6, max_frequency: float = float("inf")) -> Path:
+    """Damping ratio vs advance ratio and the modes' frequency against it, lowest modes.
+
+    ``results``: StabilityResult objects at increasing advance ratios.  The damping is
+    the ratio ``zeta = -Re / |lambda|`` in percent of critical (positive: stable), on a
+    logarithmic axis, so that the lag modes (a fraction of a percent to a few percent on
+    a soft-in-plane rotor) read beside flap and torsion (tens of percent); the real
+    part in 1/s of each mode at the last advance ratio is in its legend entry.
     """
     path = Path(path)
     keys = []
@@ -164,31 +193,38 @@ def stability_plot(results, path, n_modes: int = 6, max_frequency: float = float
     )
     keys = keys[:n_modes]
     mus = [r.advance_ratio for r in results]
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.5), constrained_layout=True)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.8), constrained_layout=True)
+    every = []
     for key in keys:
-        sig, freq = [], []
+        zeta, freq, sig = [], [], []
         for r in results:
             m = next((m for m in r.modes if (m.label, m.order, m.mbc) == key), None)
-            sig.append(np.nan if m is None else m.real_part_per_s)
+            zeta.append(np.nan if m is None else 100.0 * m.damping_ratio)
             freq.append(np.nan if m is None else m.frequency_per_rev)
+            sig.append(np.nan if m is None else m.real_part_per_s)
+        every += zeta
         name = f"{key[0]} {key[1]}" + ("" if key[2] in (None, "blade") else f" ({key[2]})")
         color = _COLORS.get(key[0], "k")
-        a1.plot(mus, sig, "o-", label=name, color=color, alpha=0.5 + 0.5 / key[1])
-        a2.plot(sig, freq, "o-", color=color, alpha=0.5 + 0.5 / key[1])
+        a1.plot(mus, zeta, "o-", label=f"{name} (Re {sig[-1]:.2f} 1/s at mu {mus[-1]:.2f})",
+                color=color,
+                alpha=0.5 + 0.5 / key[1])  # fmt: skip
+        a2.plot(zeta, freq, "o-", color=color, alpha=0.5 + 0.5 / key[1])
         a2.annotate(
-            name, (sig[-1], freq[-1]), fontsize=7, xytext=(3, 3), textcoords="offset points"
+            name, (zeta[-1], freq[-1]), fontsize=7, xytext=(3, 3), textcoords="offset points"
         )
-    a1.axhline(0, color="k", lw=0.8)
+    _damping_axis(a1, every, "y")
+    _damping_axis(a2, every, "x")
     a1.set_xlabel("advance ratio mu")
-    a1.set_ylabel("real part of the exponent, 1/s (negative: stable)")
+    a1.set_ylabel(r"damping ratio $\zeta$, % of critical (positive: stable)")
     a1.set_title(f"Least damped modes: {results[0].rotor_name} ({results[0].method})", fontsize=9)
-    a1.legend(fontsize=7)
-    a1.grid(alpha=0.3)
-    a2.axvline(0, color="k", lw=0.8)
-    a2.set_xlabel("real part, 1/s")
+    fig.legend(*a1.get_legend_handles_labels(), loc="outside lower center", fontsize=7,
+               ncol=3)  # below the panels: inside, it covered a mode's points
+    a1.grid(alpha=0.3, which="both")
+    a2.set_xlabel(r"damping ratio $\zeta$, %")
     a2.set_ylabel("frequency, per rev")
-    a2.set_title(f"root locus over advance ratio (first point mu = {mus[0]:.2f})", fontsize=9)
-    a2.grid(alpha=0.3)
+    a2.set_title(f"frequency vs damping over advance ratio (first point mu = {mus[0]:.2f})",
+                 fontsize=9)  # fmt: skip
+    a2.grid(alpha=0.3, which="both")
     fig.savefig(path, dpi=130)
     plt.close(fig)
     return path

@@ -127,32 +127,81 @@ def _style(results, c):
     return _COLORS[_rotor_names(results).index(c["rotor"]) % 4], _STYLES.get(c["inflow"], ":")
 
 
+def _property_axis(ax, values) -> None:
+    """Scale a blade-property axis so that its numbers read plainly.
+
+    Linear unless the property spans more than a factor of 30 (then logarithmic); either
+    way the ticks are plain numbers ("6", "2e+04" at most), never "6x10^0".
+    """
+    from matplotlib import ticker
+
+    v = np.concatenate([np.asarray(x, dtype=float) for x in values])
+    v = v[np.isfinite(v) & (v > 0)]
+    if v.size and v.max() / v.min() > 30.0:
+        ax.set_yscale("log")
+        ax.yaxis.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
+        ax.yaxis.set_minor_formatter(ticker.NullFormatter())
+        ax.yaxis.set_major_formatter(ticker.FuncFormatter(lambda y, _: f"{y:.3g}"))
+    else:
+        ax.set_ylim(0.0, (v.max() if v.size else 1.0) * 1.12)
+
+
+def _mass_labels(masses, R):
+    """Return (x, text, row) of the point-mass labels, rows stepped where labels would touch."""
+    out, last_x, row = [], -1.0, 0
+    for m in sorted(masses, key=lambda m: m["r_m"]):
+        x = m["r_m"] / R
+        row = row + 1 if x - last_x < 0.06 else 0
+        out.append((x, m["name"], row))
+        last_x = x
+    return out
+
+
 def figure_rotors(results: dict, path: Path) -> Path:
-    """Blade properties of the study's rotors along the span; point masses marked."""
-    props = [("mass_per_length_kg_m", "mass / length, kg/m"),
-             ("flap_stiffness_N_m2", "flap EI, N m$^2$"),
-             ("lag_stiffness_N_m2", "lag EI, N m$^2$"),
-             ("torsional_stiffness_N_m2", "torsion GJ, N m$^2$")]  # fmt: skip
-    fig, axes = plt.subplots(2, 2, figsize=(9, 5.5), sharex=True, constrained_layout=True)
+    """Blade properties of the study's rotors along the span; point masses marked.
+
+    The first rotor solid and wide, the others dashed and narrower on top, so that a
+    property two rotors share shows both lines.  Each point mass is a dotted line named at
+    the top of the mass panel (its mass in the figure's footnote).
+    """
+    props = [("mass_per_length_kg_m", "mass / length, kg/m", 1.0),
+             ("flap_stiffness_N_m2", "flap EI, kN m$^2$", 1e-3),
+             ("lag_stiffness_N_m2", "lag EI, kN m$^2$", 1e-3),
+             ("torsional_stiffness_N_m2", "torsion GJ, kN m$^2$", 1e-3)]  # fmt: skip
+    dashes = ["-", "--", ":", "-."]
+    fig, axes = plt.subplots(2, 2, figsize=(9, 5.8), sharex=True, constrained_layout=True)
+    notes = []
+    for ax, (key, label, scale) in zip(axes.flat, props, strict=True):
+        for k, rp in enumerate(results["rotors"]):
+            x = np.asarray(rp["r_m"]) / rp["radius_m"]
+            ax.plot(x, np.asarray(rp[key]) * scale, color=_COLORS[k % 4], ls=dashes[k % 4],
+                    lw=2.6 if k == 0 else 1.3, zorder=2 + k, label=rp["name"])  # fmt: skip
+        _property_axis(ax, [np.asarray(rp[key]) * scale for rp in results["rotors"]])
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
     for k, rp in enumerate(results["rotors"]):
         R = rp["radius_m"]
-        x = np.asarray(rp["r_m"]) / R
-        for ax, (key, label) in zip(axes.flat, props, strict=True):
-            ax.plot(x, rp[key], color=_COLORS[k % 4], lw=1.4 - 0.4 * k, label=rp["name"])
-            ax.set_ylabel(label)
-            ax.set_yscale("log")
-            for m in rp["point_masses"]:
-                ax.axvline(m["r_m"] / R, color=_COLORS[k % 4], ls=":", lw=0.8)
         for z in rp["mrf_zones"]:
             axes[0, 1].axvspan(z["start_m"] / R, z["end_m"] / R, color="0.85", zorder=0)
-        for m in rp["point_masses"]:
-            axes[0, 0].annotate(f"{m['name']} {m['mass_kg']:.2f} kg", (m["r_m"] / R, 1),
-                                xycoords=("data", "axes fraction"), rotation=90, fontsize=6,
-                                va="top", ha="right", color=_COLORS[k % 4])  # fmt: skip
+        for ax in axes.flat:
+            for m in rp["point_masses"]:
+                ax.axvline(m["r_m"] / R, color=_COLORS[k % 4], ls=":", lw=0.8, zorder=1)
+        for x, name, row in _mass_labels(rp["point_masses"], R):
+            axes[0, 0].annotate(name, (x, 1.0), xycoords=("data", "axes fraction"),
+                                xytext=(-2, -3 - 9 * row), textcoords="offset points",
+                                fontsize=7, va="top", ha="right", color=_COLORS[k % 4])  # fmt: skip
+        if rp["point_masses"]:
+            notes.append(f"{rp['name']}: " + ", ".join(
+                f"{m['name']} {m['mass_kg']:.2f} kg at {m['r_m'] / R:.2f} R"
+                for m in rp["point_masses"]))  # fmt: skip
     for ax in axes[1]:
         ax.set_xlabel("r / R")
     axes[0, 0].legend(fontsize=7, loc="lower left")
     fig.suptitle("Blade properties (point masses dotted, MRF zone shaded)", fontsize=9)
+    if notes:
+        fig.text(0.5, 0.0, "point masses: " + "; ".join(notes), ha="center", va="bottom",
+                 fontsize=7)  # fmt: skip
+        fig.get_layout_engine().set(rect=(0, 0.04, 1, 0.96))
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
@@ -162,7 +211,7 @@ def figure_controls(results: dict, mu: float, path: Path) -> Path:
     """Trim controls, grouped bars (the seed's figs 5-6)."""
     cases = _cases_at(results, mu)
     keys = ["theta0", "theta1c", "theta1s"]
-    fig, ax = plt.subplots(figsize=(6.5, 3.8), constrained_layout=True)
+    fig, ax = plt.subplots(figsize=(6.5, 4.2), constrained_layout=True)
     width = 0.8 / max(len(cases), 1)
     for i, c in enumerate(cases):
         color, ls = _style(results, c)
@@ -174,7 +223,8 @@ def figure_controls(results: dict, mu: float, path: Path) -> Path:
     ax.axhline(0, color="k", lw=0.6)
     ax.set_ylabel("pitch control, deg")
     ax.set_title(f"Trim controls, mu = {mu:.2f}", fontsize=9)
-    ax.legend(fontsize=7)
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", fontsize=7,
+               ncol=min(2, max(len(cases), 1)))  # fmt: skip
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
@@ -194,7 +244,8 @@ def figure_tips(results: dict, mu: float, path: Path) -> Path:
         ax.grid(alpha=0.3)
     axes[-1].set_xlabel("azimuth, deg")
     axes[-1].set_xticks(range(0, 361, 45))
-    axes[0].legend(fontsize=7, ncol=2)
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", fontsize=7,
+               ncol=2)  # below the curves, which span every azimuth
     axes[0].set_title(f"Tip deflections, mu = {mu:.2f}", fontsize=9)
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -204,7 +255,7 @@ def figure_tips(results: dict, mu: float, path: Path) -> Path:
 def figure_hub_loads(results: dict, mu: float, path: Path) -> Path:
     """4/rev hub force and moment amplitudes (the seed's figs 9-10)."""
     cases = _cases_at(results, mu)
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)
+    fig, axes = plt.subplots(1, 2, figsize=(9, 4.0), constrained_layout=True)
     width = 0.8 / max(len(cases), 1)
     for ax, keys, unit in ((axes[0], ("Fx", "Fy", "Fz"), "N"),
                            (axes[1], ("Mx", "My", "Mz"), "N m")):  # fmt: skip
@@ -216,7 +267,9 @@ def figure_hub_loads(results: dict, mu: float, path: Path) -> Path:
                    edgecolor="k", lw=0.4, label=_label(c))  # fmt: skip
         ax.set_xticks(range(3), keys)
         ax.set_ylabel(f"4/rev amplitude, {unit}")
-    axes[0].legend(fontsize=7)
+    # below both panels, where no bar is (inside, it covered one)
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", fontsize=7,
+               ncol=min(4, max(len(cases), 1)))  # fmt: skip
     fig.suptitle(f"4/rev hub loads, mu = {mu:.2f}", fontsize=9)
     fig.savefig(path, dpi=110)
     plt.close(fig)
