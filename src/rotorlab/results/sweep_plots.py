@@ -19,6 +19,83 @@ METRICS = [
 ]
 
 
+# A swept field's name and unit, by the last part of its path (the rotor file's and the
+# flight's units: rotorlab.definition's docstrings).  A ``scale = true`` parameter is a
+# factor on the field, without unit.
+_FIELDS = {
+    "mass": ("mass", "kg"),
+    "vertical_offset": ("vertical offset", "m"),
+    "chordwise_offset": ("chordwise offset", "m"),
+    "position": ("position", "file's radial basis"),
+    "start": ("start", "file's radial basis"),
+    "end": ("end", "file's radial basis"),
+    "stiffness_factor": ("stiffness factor", "-"),
+    "force": ("force", "N"),
+    "force_per_ribbon": ("force per ribbon", "N"),
+    "ribbons": ("ribbons", "-"),
+    "offset": ("offset from the elastic axis", "m"),
+    "advance_ratio": ("advance ratio mu", "-"),
+    "shaft_tilt_deg": ("shaft tilt", "deg"),
+    "mass_per_length": ("mass per length", "kg/m"),
+    "flap_stiffness": ("flap stiffness EI", "N m^2"),
+    "lag_stiffness": ("lag stiffness EI", "N m^2"),
+    "torsional_stiffness": ("torsional stiffness GJ", "N m^2"),
+    "torsional_inertia": ("torsional inertia", "kg m"),
+    "cg_offset": ("centre-of-mass offset", "m"),
+    "tension_axis_offset": ("tension-axis offset", "m"),
+    "twist_deg": ("twist", "deg"),
+    "chord": ("chord", "m"),
+    "radius": ("radius", "m"),
+    "rotor_speed": ("rotor speed", "rad/s"),
+    "precone_deg": ("precone", "deg"),
+    "root_cutout": ("root cutout", "m"),
+}
+_OWNERS = {"point_masses": "point mass", "mrf_zones": "MRF zone", "sma_actuators": "SMA"}
+
+
+def parameter_label(param) -> str:
+    """Return a swept parameter's axis label: what it is and its unit, not its raw path.
+
+    ``point_masses.M.mass`` is "point mass M: mass, kg" (with ``also`` on m1, m2: "point
+    masses M, m1, m2: mass, kg"); ``blade.flap_stiffness`` with ``scale = true`` and a
+    ``region`` "blade flap stiffness EI x factor (0.85-1)"; ``flight.advance_ratio``
+    "advance ratio mu".  A path of a field not listed keeps the path.
+    """
+    path, _, tag = param.path.partition("@")
+    parts = path.split(".")
+    field = parts[-1]
+    if field not in _FIELDS:
+        return param.path
+    name, unit = _FIELDS[field]
+    if parts[0] in _OWNERS and len(parts) == 3:
+        items = [parts[1]] + [q.split(".")[1] for q in getattr(param, "also", [])
+                              if q.split(".")[0] == parts[0] and len(q.split(".")) == 3]  # fmt: skip
+        owner = _OWNERS[parts[0]] + ("es" if parts[0] == "point_masses" and len(items) > 1
+                                     else "s" if len(items) > 1 else "")  # fmt: skip
+        what = f"{owner} {', '.join(items)}: {name}"
+    elif parts[0] == "blade":
+        what = f"blade {name}"
+    else:
+        what = name
+    if tag:
+        what += f" ({tag})"
+    if getattr(param, "scale", False):
+        region = getattr(param, "region", None)
+        where = f" ({region[0]:g}-{region[1]:g})" if region else ""
+        return f"{what} x factor{where}"
+    return what if unit == "-" else f"{what}, {unit}"
+
+
+def _keep_inside(ax, x, y) -> None:
+    """Pad the limits so that markers at the swept range's ends are drawn whole."""
+    for values, set_lim in ((x, ax.set_xlim), (y, ax.set_ylim)):
+        v = np.asarray(values, dtype=float)
+        if v.size:
+            lo, hi = float(np.min(v)), float(np.max(v))
+            pad = 0.06 * (hi - lo) if hi > lo else 0.5 * (abs(lo) or 1.0)
+            set_lim(lo - pad, hi + pad)
+
+
 def feasibility_maps(sweep, records: list[dict], folder: str | Path) -> list[Path]:
     """Draw the maps: one figure per combination of the further parameters (a grid).
 
@@ -35,6 +112,7 @@ def feasibility_maps(sweep, records: list[dict], folder: str | Path) -> list[Pat
     ok = [r for r in records if r["status"] == "ok"]
     failed = [r for r in records if r["status"] != "ok"]
     paths_ = [p.path for p in sweep.parameters]
+    labels = {p.path: parameter_label(p) for p in sweep.parameters}
     px = paths_[0]
     py = paths_[1] if len(paths_) > 1 else None
     rest = paths_[2:] if sweep.design == "grid" else []
@@ -75,14 +153,16 @@ def feasibility_maps(sweep, records: list[dict], folder: str | Path) -> list[Pat
             fy = [r["params"][py] if py else 0 for r in failed if group_of(r) == g]
             if fx:
                 ax.scatter(fx, fy, s=40, c="r", marker="s", label="failed")
-            ax.set_xlabel(px)
-            ax.set_ylabel(py or "")
+            _keep_inside(ax, [*x, *fx], [*y, *fy])
+            ax.set_xlabel(labels[px])
+            ax.set_ylabel(labels[py] if py else "")
             ax.set_title(label, fontsize=9)
-        axes[0][0].legend(fontsize=7, loc="best")
+        fig.legend(*axes[0][0].get_legend_handles_labels(), loc="outside lower center",
+                   fontsize=7, ncol=3, facecolor="0.7")  # grey: the white ring shows
         lim = sweep.limits
         fig.suptitle(
             f"{sweep.name}"
-            + "".join(f", {q} = {v:g}" for q, v in zip(rest, g, strict=True))
+            + "".join(f", {labels[q]} = {v:g}" for q, v in zip(rest, g, strict=True))
             + "   feasible (hatched, "
             f"ringed): damping <= {lim.max_least_damping_per_s} 1/s, Delta theta <= "
             f"{lim.max_delta_theta_deg} deg, 4/rev vertical <= {lim.max_vertical_4rev_N} N",
@@ -114,6 +194,7 @@ def claims_maps(sweep, records: list[dict], folder: str | Path) -> list[Path]:
         return []
     best = best_designs(sweep, ok, 1)[0]
     paths_ = [p.path for p in sweep.parameters]
+    labels = {p.path: parameter_label(p) for p in sweep.parameters}
     mis = np.array([r["metrics"]["claims_misfit"] for r in ok])
     agree = np.array([r["metrics"]["claims_agreeing"] for r in ok])
     n_meas = max(r["metrics"]["claims_measured"] for r in ok)
@@ -126,7 +207,7 @@ def claims_maps(sweep, records: list[dict], folder: str | Path) -> list[Path]:
         sc = ax.scatter(x, mis, c=agree, cmap="viridis", vmin=0, vmax=n_meas, s=14)
         ax.scatter([best["params"][q]], [best["metrics"]["claims_misfit"]], marker="*", s=160,
                    c="r", label="best")  # fmt: skip
-        ax.set_xlabel(q, fontsize=8)
+        ax.set_xlabel(labels[q], fontsize=8)
     for ax in axes[:, 0]:
         ax.set_ylabel("joint misfit (band widths)")
     for ax in list(axes.flat)[len(paths_) :]:
@@ -147,8 +228,9 @@ def claims_maps(sweep, records: list[dict], folder: str | Path) -> list[Path]:
         ax.scatter([best["params"][paths_[0]]], [best["params"][paths_[1]]], marker="*", s=180,
                    c="r", label="best")  # fmt: skip
         fig.colorbar(sc, ax=ax, label="joint misfit (band widths)")
-        ax.set_xlabel(paths_[0], fontsize=8)
-        ax.set_ylabel(paths_[1], fontsize=8)
+        _keep_inside(ax, x, y)
+        ax.set_xlabel(labels[paths_[0]], fontsize=8)
+        ax.set_ylabel(labels[paths_[1]], fontsize=8)
         ax.legend(fontsize=7)
         ax.set_title(f"{sweep.name}: the other parameters vary too", fontsize=8)
         out.append(folder / "claims_map.png")
