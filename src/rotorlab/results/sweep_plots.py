@@ -146,8 +146,9 @@ def feasibility_maps(sweep, records: list[dict], folder: str | Path) -> list[Pat
             else:
                 sc = ax.scatter(x, y, c=v, cmap="viridis", s=40)
                 fig.colorbar(sc, ax=ax, label=label)
+            ax.scatter(x[feas], y[feas], s=90, facecolors="none", edgecolors="k", lw=3.0)
             ax.scatter(x[feas], y[feas], s=90, facecolors="none", edgecolors="w", lw=1.5,
-                       label="feasible")  # fmt: skip
+                       label="feasible")  # white on black: seen on light and dark colours
             ax.scatter(x[~feas], y[~feas], s=12, c="k", marker="x", label="infeasible")
             fx = [r["params"][px] for r in failed if group_of(r) == g]
             fy = [r["params"][py] if py else 0 for r in failed if group_of(r) == g]
