@@ -59,11 +59,38 @@ def check_render(report: Path, shot: Path, height: int = 4000):
     # most of it is the white page, and there are non-white pixels all the way down
     rows_with_ink = np.mean(np.min(img[..., :3], axis=(1, 2)) < 0.9)
     assert rows_with_ink > 0.2
+    return dom
+
+
+def check_claims(dom: str) -> None:
+    """The seed-claims table as the browser has it: 11 rows, every value with its unit."""
+    section = dom.split("Seed claims vs this run", 1)[1].split("<h2>", 1)[0]
+    values = re.findall(r'<span class="v"><small>[^<]*:</small> ([^<]*)</span>', section)
+    assert len(values) >= 11 * 2, len(values)
+    # a ratio "1.09x", a change "-14 %", an angle or a rate with its unit; a pair names its parts
+    assert all(re.search(r"(x| %| deg| 1/s)$", v) for v in values), values
+    assert any(v.startswith("smart ") and ", baseline " in v for v in values)
+    assert section.count("<tr>") == 12  # the header and the 11 claims
 
 
 def test_report_renders_headless(smoke_study, tmp_path):
     shot = tmp_path / "report.png"
-    check_render(smoke_study / "report.html", shot)
+    check_claims(check_render(smoke_study / "report.html", shot))
+
+
+def test_a_users_study_renders_without_the_claims(smoke_study, tmp_path):
+    """The same cases as a user's own study (no ``seed_claims = true``): no claims table."""
+    import json
+
+    from rotorlab.results.study_report import write_outputs
+
+    results = json.loads((smoke_study / "results.json").read_text())
+    del results["seed_claims"]
+    results["study"] = "my-two-rotors"
+    write_outputs(results, tmp_path / "out")
+    dom = check_render(tmp_path / "out" / "report.html", tmp_path / "report.png")
+    assert "Study my-two-rotors" in dom
+    assert "Seed claims" not in dom and "claims agree" not in dom and 'class="v"' not in dom
 
 
 @pytest.mark.slow
@@ -73,6 +100,6 @@ def test_full_seed_study_report_renders(tmp_path):
 
     assert main(["study", "-o", str(tmp_path)]) == 0
     shot = tmp_path / "report.png"
-    check_render(tmp_path / "report.html", shot, height=7600)
+    check_claims(check_render(tmp_path / "report.html", shot, height=7600))
     if os.environ.get("ROTORLAB_UPDATE_DOCS"):
         shutil.copy(shot, Path(__file__).parents[2] / "docs" / "report-screenshot.png")
