@@ -213,10 +213,10 @@ def claims_maps(sweep, records: list[dict], folder: str | Path) -> list[Path]:
         ax.set_ylabel("joint misfit (band widths)")
     for ax in list(axes.flat)[len(paths_) :]:
         ax.axis("off")
-    axes[0][0].legend(fontsize=7)
     fig.colorbar(sc, ax=axes, label=f"claims agreeing (of {n_meas})")
-    fig.suptitle(f"{sweep.name}: {len(ok)} cases, best {best['metrics']['claims_agreeing']} of "
-                 f"{n_meas} claims, misfit {best['metrics']['claims_misfit']:.2f}",
+    # the star is named in the title: a legend in a panel covered cases
+    fig.suptitle(f"{sweep.name}: {len(ok)} cases, best (star) "
+                 f"{best['metrics']['claims_agreeing']} of {n_meas} claims, misfit {best['metrics']['claims_misfit']:.2f}",
                  fontsize=9)  # fmt: skip
     out = [folder / "claims_search.png"]
     fig.savefig(out[0], dpi=110)
