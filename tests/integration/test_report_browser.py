@@ -63,7 +63,7 @@ def check_render(report: Path, shot: Path, height: int = 4000):
 
 
 def check_claims(dom: str) -> None:
-    """The seed-claims table as the browser has it: 11 rows, every value with its unit."""
+    """Check the seed-claims table as the browser has it: 11 rows, every value with its unit."""
     section = dom.split("Seed claims vs this run", 1)[1].split("<h2>", 1)[0]
     values = re.findall(r'<span class="v"><small>[^<]*:</small> ([^<]*)</span>', section)
     assert len(values) >= 11 * 2, len(values)
