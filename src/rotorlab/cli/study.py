@@ -19,8 +19,8 @@ def register(sub) -> None:
         Run a study file or bundled study: every case in parallel (one worker per core),
         then write DIR/results.json (every number, units in the names), CSV tables,
         figures/ (controls, tip deflections, 4/rev hub loads, blade properties) and
-        DIR/report.html, a self-contained page (for the seed's own study, with the
-        seed-claims table). Bundled studies: seed-forward-flight (baseline vs smart, mu
+        DIR/report.html, a self-contained page (with the seed-claims table for a study with
+        seed_claims = true). Bundled studies: seed-forward-flight (baseline vs smart, mu
         0.15 and 0.25, linear and free-wake inflow, trim + tip deflections + hub loads +
         three lowest dampings) and seed-hover-morphing (the seed's section 2); hart2-bl,
         hart2-mn, hart2-mv (the HART II model rotor's baseline and 3/rev HHC cases
