@@ -10,7 +10,9 @@ passage), the bound vortices of all blades and the inboard sheets.  The same sou
 are then evaluated on Landgrebe's measured generalized wake (J. AHS 17(4), 1972:
 contraction ``0.78 + 0.22 exp(-(0.145 + 27 C_T) psi_w)``, descent ``k_1 psi_w`` to the
 first passage) in place of the relaxed tip vortices, beside the descent speed
-``k_1 R Omega`` that Landgrebe measured.  Printed as Markdown, m/s, positive up.
+``k_1 R Omega`` that Landgrebe measured.  Last, a ring of the tip vortex's radius and
+strength in straight segments: its speed at a node against Kelvin's ring formula (the
+filament's self-induced part).  Printed as Markdown, m/s, positive up.
 
     python3 scripts/freewake_hover_budget.py
 """
@@ -118,6 +120,23 @@ def main() -> None:
             print(f"| {j * 360 // n} | {(points[j, 2] - z0) / R:+.4f} | "
                   + " | ".join(f"{v:+.2f}" for v in parts) + f" | {sum(parts):+.2f} |")
         print()
+    ring_self_induction(st, radius=4.6, gamma=14.46)
+
+
+def ring_self_induction(st: FreeWakeSettings, radius: float, gamma: float) -> None:
+    """Print a straight-segment ring's speed at a node against Kelvin's formula (m/s)."""
+    print("straight-segment ring (the tip vortex's radius and strength) against Kelvin's "
+          "Gamma / (4 pi a) (ln(8 a / r_c) - 1/4):\n")  # fmt: skip
+    print("| segments | r_c (m) | discrete (m/s) | Kelvin (m/s) |")
+    print("|---|---|---|---|")
+    for n_seg in (36, 144, 720):
+        for rc in (0.02, 0.05, 0.1):
+            th = np.linspace(0.0, 2 * np.pi, n_seg + 1)
+            ring = np.stack([radius * np.cos(th), radius * np.sin(th), 0 * th], axis=1)
+            v = induced_velocity_reference(ring[:1], ring[:-1], ring[1:], np.full(n_seg, gamma),
+                                           np.full(n_seg, rc), st.core)[0, 2]  # fmt: skip
+            kelvin = gamma / (4 * np.pi * radius) * (math.log(8 * radius / rc) - 0.25)
+            print(f"| {n_seg} | {rc:g} | {abs(v):.3f} | {kelvin:.3f} |")
 
 
 if __name__ == "__main__":
