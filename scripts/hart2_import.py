@@ -13,7 +13,11 @@ script reads a git snapshot of that repository and writes
   lists ``FLAPPING_AZIMUTH``/``FLAPPING_ANGLE``'s raw values and
   ``ELASTIC_TWIST_AZIMUTH``/``ELASTIC_TWIST_ANGLE`` in ``oc_fly/example/hart_ii/plot_hart.py``,
   the numbers that script plots as measured), with the periodic padding points (an
-  azimuth below 0 or above 360 deg, repeating one inside) dropped.
+  azimuth below 0 or above 360 deg, repeating one inside) dropped;
+- ``src/rotorlab/data/validation/hart2-vortex-positions.csv``: the tip-vortex centres
+  found by PIV in planes of constant ``y`` on the advancing and retreating sides, in the
+  hub coordinate system (files ``oc_fly/example/hart_ii/dnw_{adv,ret}_{bl,mn,mv}53.tec``),
+  one row per vortex with the reference blade's azimuth and the plane's nominal ``y/R``.
 
     python3 scripts/hart2_import.py GIT_DIR [--commit SHA]
 """
@@ -22,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import ast
+import re
 import subprocess
 from pathlib import Path
 
@@ -103,9 +108,44 @@ def main(argv=None) -> int:
         f.write(head + "case,quantity,psi_deg,value\n")
         for c, q, p_deg, v in rows:
             f.write(f"{c},{q},{p_deg:g},{v:g}\n")
-    print(f"wrote {OUT / 'hart2-airloads-087.csv'} ({n} samples x {len(cols)} columns) and "
-          f"{OUT / 'hart2-tip-deflections.csv'} ({len(rows)} points)")  # fmt: skip
+    vortices = _vortex_rows(a.git_dir, a.commit)
+    head = f"""# HART II measured tip-vortex centres (PIV, DNW 2001), cases BL, MN, MV at
+# the geometric shaft angle 5.3 deg aft: each row one vortex found in a measurement plane
+# of constant y (the plane's nominal y/R from the data's zone title, R = 2 m) on the
+# advancing (y > 0) or retreating side, with the reference blade's azimuth psi_deg at the
+# measurement (psi = 0 over the tail), the data's point number and PIV location number,
+# and the centre in the hub coordinate system as the data titles say ("Experimental
+# location of center of vortex in hub coordinate system"), metres from the hub centre;
+# the axes are not named there: x downstream, y toward the advancing side, z up is
+# inferred (the advancing-side files hold y > 0, and the youngest vortices lie at the
+# tips of the blades at psi + 90 k so placed).  As distributed in the public
+# repository {src}, files oc_fly/example/hart_ii/dnw_{{adv,ret}}_{{bl,mn,mv}}53.tec; copied
+# unchanged by scripts/hart2_import.py.
+"""
+    with open(OUT / "hart2-vortex-positions.csv", "w", encoding="utf-8") as f:
+        f.write(head + "case,side,psi_deg,plane_y_over_R,datapoint,piv_location,x_m,y_m,z_m\n")
+        for row in vortices:
+            f.write(",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in row) + "\n")
+    print(f"wrote {OUT / 'hart2-airloads-087.csv'} ({n} samples x {len(cols)} columns), "
+          f"{OUT / 'hart2-tip-deflections.csv'} ({len(rows)} points) and "
+          f"{OUT / 'hart2-vortex-positions.csv'} ({len(vortices)} vortices)")  # fmt: skip
     return 0
+
+
+def _vortex_rows(git_dir: str, commit: str) -> list[tuple]:
+    """Rows ``(case, side, psi, plane y/R, datapoint, location, x, y, z)`` of the PIV files."""
+    out = []
+    for case in CASES:
+        for side in ("advancing", "retreating"):
+            text = _show(git_dir, commit, f"oc_fly/example/hart_ii/dnw_{side[:3]}_{case.lower()}53.tec")
+            for zone in text.split("ZONE")[1:]:
+                title = zone.split('"')[1]
+                plane = float(re.search(r"y/R\s*=\s*(-?[0-9.]+)", title).group(1))
+                for line in zone.splitlines()[1:]:
+                    if line.strip():
+                        point, loc, psi, x, y, z = (float(v) for v in line.split())
+                        out.append((case, side, psi, plane, int(point), int(loc), x, y, z))
+    return out
 
 
 if __name__ == "__main__":

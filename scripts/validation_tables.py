@@ -7,8 +7,10 @@
 
 Each table row is read from the studies' results (``rotorlab study hart2-bl`` etc.):
 measured and computed mean and n/rev amplitudes (``x = x0 + sum A_n cos(n psi -
-phi_n)``) of the section airloads at 0.87 R and of the tip elastic deflections, and the
-effect of the 3/rev HHC (MN and MV against BL) on the 3/rev airloads.
+phi_n)``) of the section airloads at 0.87 R and of the tip elastic deflections, the
+effect of the 3/rev HHC (MN and MV against BL) on the 3/rev airloads, and the free
+wake's tip vortices against the PIV centres (the nearest computed crossing of each
+measured vortex's plane: mean, RMS and largest miss, m).
 """
 
 from __future__ import annotations
@@ -91,6 +93,8 @@ def main(argv=None) -> int:
         for name, res in results.items():
             validation_report.figure_airloads(res, Path(a.figures) / f"{name}-airloads.png")
             validation_report.figure_tips(res, Path(a.figures) / f"{name}-tips.png")
+            if validation_report.vortex_cases(res):  # a free-wake case converged
+                validation_report.figure_vortices(res, Path(a.figures) / f"{name}-vortices.png")
     rec = {}
     for res in results.values():
         for c in res["cases"]:
@@ -151,6 +155,20 @@ def main(argv=None) -> int:
                 d = da - db
                 out.append(f"{abs(d):.4f} at {math.degrees(math.atan2(d.imag, d.real)) % 360:.0f} deg")
             print(f"| {case} | {inflow} | {out[0]} | {out[1]} |")
+    print("\n### Tip-vortex centres (PIV): free wake - measured, m (hub frame: x downstream, "
+          "z up)\n")  # fmt: skip
+    print("| case | vortices | mean dz | RMS dz | largest abs dz | mean dx | RMS dx | "
+          "younger than 1 rev: vortices, mean dz, RMS dz |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|")
+    for (case, inflow), c in rec.items():
+        v = c["validation"].get("vortex_positions")
+        if inflow != "free-wake" or not v:
+            continue
+        d, y = v["all"], v["younger_than_one_revolution"]
+        print(f"| {case} | {d['vortices']} of {v['measured']} | {d['mean_dz_m']:+.3f} | "
+              f"{d['rms_dz_m']:.3f} | {d['max_abs_dz_m']:.3f} | {d['mean_dx_m']:+.3f} | "
+              f"{d['rms_dx_m']:.3f} | {y['vortices']}, {y['mean_dz_m']:+.3f}, "
+              f"{y['rms_dz_m']:.3f} |")  # fmt: skip
     if a.json:
         data = {f"{case}/{inflow}": {"controls_deg": c["controls_deg"],
                                      "comparisons": c["validation"]["comparisons"]}

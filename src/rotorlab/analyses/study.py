@@ -196,12 +196,15 @@ def forward_flight_cases(rotor, flight, target, inflows, numerics, stability_opt
         return [failed(inflow, exc) for inflow in inflows]
     t_trim = time.perf_counter() - t
 
-    def compared(record, tr):
+    def compared(record, tr, wake=None):
         if validation is not None:
-            from .validation import hart2_comparison
+            from .validation import hart2_comparison, hart2_vortex_comparison
 
             record["validation"] = hart2_comparison(tr, validation["case"],
                                                     validation["harmonics_compared"])  # fmt: skip
+            if wake is not None:  # the free wake's tip vortices against the PIV centres
+                record["validation"]["vortex_positions"] = hart2_vortex_comparison(
+                    wake, validation["case"])
         return record
 
     cases = []
@@ -222,7 +225,7 @@ def forward_flight_cases(rotor, flight, target, inflows, numerics, stability_opt
             stab, t_stab = stab_of(fw.trim, "free wake")
             cases.append(compared(_case_record(
                 fw.trim, "free-wake", stab, {"free_wake_trim": t_fw, "stability": t_stab}, fw
-            ), fw.trim))  # fmt: skip
+            ), fw.trim, fw.wake))  # fmt: skip
     _say(f"{label}: done", t0)
     return cases
 

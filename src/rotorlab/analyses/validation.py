@@ -30,6 +30,11 @@ DATASETS = {
         "hart2-tip-deflections.csv",
         "HART II blade-tip elastic flap (100 z/R) and torsion (deg), cases BL, MN, MV",
     ),
+    "hart2-vortex-positions": (
+        "hart2-vortex-positions.csv",
+        "HART II tip-vortex centres by PIV in planes of constant y (hub frame, m), "
+        "cases BL, MN, MV",
+    ),
 }
 
 #: The HART II cases with measured data.
@@ -220,3 +225,72 @@ def hart2_comparison(trim, case: str, harmonics_compared: int = 10) -> dict:
         "units": {"cn_m2": "-", "cm_m2": "-", "flap_100z_over_R": "100 z/R (-)",
                   "torsion_deg": "deg", "psi_deg": "deg"},
     }
+
+
+def vortex_crossings(wake, psi_deg: float, y_m: float) -> np.ndarray:
+    """Where every blade's tip vortex crosses the plane ``y = y_m``, blade 1 at ``psi_deg``.
+
+    ``wake`` is a :class:`~rotorlab.aero.freewake.wake.FreeWakeSolution` (free and far
+    markers, hub frame); blade ``k`` is at ``psi + 360 k / N_b`` and its filament is
+    interpolated linearly between the wake's two nearest azimuths.  Returns rows
+    ``(x_m, z_m, k, wake_age_deg)``, one per crossing (a filament may cross several
+    times).
+    """
+    markers = np.concatenate([wake.geometry, wake.far], axis=1)  # (n, ages, 3)
+    n = markers.shape[0]
+    step = 360.0 / n
+    out = []
+    for k in range(wake.n_blades):
+        f = ((psi_deg + 360.0 * k / wake.n_blades) % 360.0) / step
+        i = int(f) % n
+        a = f - int(f)
+        line = (1 - a) * markers[i] + a * markers[(i + 1) % n]
+        y = line[:, 1] - y_m
+        for j in np.flatnonzero(y[:-1] * y[1:] <= 0):
+            t = y[j] / (y[j] - y[j + 1]) if y[j] != y[j + 1] else 0.0
+            p = line[j] + t * (line[j + 1] - line[j])
+            out.append((p[0], p[2], k, (j + t) * step))
+    return np.array(out).reshape(-1, 4)
+
+
+def hart2_vortex_comparison(wake, case: str) -> dict:
+    """Measured HART II tip-vortex centres of ``case`` against a computed free wake.
+
+    Each measured vortex is paired with the nearest computed crossing of its plane (in
+    ``x`` and ``z``, same blade azimuth): the rows give both centres, the computed
+    vortex's blade (0 the reference blade) and wake age, and the differences ``dx``
+    (downstream) and ``dz`` (up), m.  The summary gives their mean, RMS and largest
+    magnitude over all vortices and over those younger than one revolution.
+    """
+    if case not in HART2_CASES:
+        raise KeyError(f"no HART II case {case!r}; measured cases: {', '.join(HART2_CASES)}")
+    col = read_dataset("hart2-vortex-positions")["columns"]
+    pick = col["case"] == case
+    rows = []
+    for side, psi, plane, x, y, z in zip(col["side"][pick], col["psi_deg"][pick],
+                                         col["plane_y_over_R"][pick], col["x_m"][pick],
+                                         col["y_m"][pick], col["z_m"][pick], strict=True):  # fmt: skip
+        cross = vortex_crossings(wake, float(psi), float(y))
+        if not len(cross):
+            continue
+        best = cross[np.argmin(np.hypot(cross[:, 0] - x, cross[:, 1] - z))]
+        rows.append({"side": str(side), "psi_deg": float(psi), "plane_y_over_R": float(plane),
+                     "measured_x_m": float(x), "measured_z_m": float(z),
+                     "computed_x_m": float(best[0]), "computed_z_m": float(best[1]),
+                     "blade": int(best[2]), "wake_age_deg": float(best[3]),
+                     "dx_m": float(best[0] - x), "dz_m": float(best[1] - z)})  # fmt: skip
+
+    def stats(subset):
+        if not subset:
+            return None
+        dx = np.array([r["dx_m"] for r in subset])
+        dz = np.array([r["dz_m"] for r in subset])
+        return {"vortices": len(subset), "mean_dz_m": float(dz.mean()),
+                "rms_dz_m": float(np.sqrt(np.mean(dz**2))), "max_abs_dz_m": float(np.abs(dz).max()),
+                "mean_dx_m": float(dx.mean()), "rms_dx_m": float(np.sqrt(np.mean(dx**2)))}  # fmt: skip
+
+    young = [r for r in rows if r["wake_age_deg"] < 360.0]
+    return {"case": case, "measured": int(pick.sum()), "paired": len(rows), "rows": rows,
+            "all": stats(rows), "younger_than_one_revolution": stats(young),
+            "units": {"x, z, dx, dz": "m (hub frame: x downstream, z up)",
+                      "wake_age_deg": "deg"}}  # fmt: skip

@@ -6,7 +6,9 @@ the harmonic comparison with the measurement.  Here they become the figures (mea
 markers, computed lines, units on every axis), the "measured vs computed" table (each
 quantity's measured and computed value and their difference) and its CSV.  The measured
 curves are the study's ``results["measured"]`` (``hart2_measured``, the same numbers the
-comparison used), so a report rebuilt from ``results.json`` needs nothing else.
+comparison used), so a report rebuilt from ``results.json`` needs nothing else.  A
+free-wake case also carries its tip vortices against the PIV centres
+(``hart2_vortex_comparison``): a figure of both and summary rows in the table.
 """
 
 from __future__ import annotations
@@ -61,6 +63,19 @@ def table_rows(results: dict) -> list[dict]:
                              "computed": d["computed_rms_above"],
                              "difference": d["computed_rms_above"] - d["measured_rms_above"],
                              "unit": unit})  # fmt: skip
+        vort = c["validation"].get("vortex_positions")
+        for label, d in (("all", vort and vort["all"]),
+                         ("younger than one revolution", vort and vort["younger_than_one_revolution"])):  # fmt: skip
+            if not d:
+                continue
+            for what, key in (("mean dz", "mean_dz_m"), ("RMS dz", "rms_dz_m"),
+                              ("largest |dz|", "max_abs_dz_m"), ("mean dx", "mean_dx_m"),
+                              ("RMS dx", "rms_dx_m")):  # fmt: skip
+                rows.append({"rotor": c["rotor"], "inflow": c["inflow"],
+                             "quantity": "tip-vortex centre (PIV), computed - measured",
+                             "measure": f"{what}, {d['vortices']} vortices ({label})",
+                             "measured": "", "computed": "", "difference": d[key],
+                             "unit": "m"})  # fmt: skip
     return rows
 
 
@@ -127,10 +142,56 @@ def figure_tips(results: dict, path: Path) -> Path:
     return _figure(results, path, panels, "blade-tip elastic deflections", (7, 5.5))
 
 
+def vortex_cases(results: dict) -> list[dict]:
+    """Return the case records that carry tip vortices against the PIV centres."""
+    return [c for c in validation_cases(results) if c["validation"].get("vortex_positions")]
+
+
+def figure_vortices(results: dict, path: Path) -> Path:
+    """Measured (filled) and paired computed (open) tip-vortex centres, x-z per side.
+
+    One colour per measurement plane ``y/R``; each pair is joined by its miss.
+    """
+    case = vortex_cases(results)[0]
+    v = case["validation"]["vortex_positions"]
+    fig, axes = plt.subplots(2, 1, figsize=(7.5, 6.5), constrained_layout=True)
+    planes = sorted({abs(r["plane_y_over_R"]) for r in v["rows"]})
+    colours = dict(zip(planes, plt.cm.viridis([i / max(len(planes) - 1, 1)
+                                                for i in range(len(planes))]), strict=True))  # fmt: skip
+    for ax, side in zip(axes, ("advancing", "retreating"), strict=True):
+        rows = [r for r in v["rows"] if r["side"] == side]
+        for plane in planes:
+            sel = [r for r in rows if abs(r["plane_y_over_R"]) == plane]
+            if not sel:
+                continue
+            col = colours[plane]
+            for r in sel:
+                ax.plot([r["measured_x_m"], r["computed_x_m"]],
+                        [r["measured_z_m"], r["computed_z_m"]], color=col, lw=0.8)  # fmt: skip
+            ax.plot([r["measured_x_m"] for r in sel], [r["measured_z_m"] for r in sel], "o",
+                    color=col, ms=5, label=f"measured, y/R = {'+' if side == 'advancing' else '-'}{plane:g}")  # fmt: skip
+            ax.plot([r["computed_x_m"] for r in sel], [r["computed_z_m"] for r in sel], "o",
+                    mfc="none", color=col, ms=6)  # fmt: skip
+        ax.set_title(f"{side} side (open: computed, {case['rotor']} free wake; psi of the "
+                     "reference blade 10-70 deg)", fontsize=8)  # fmt: skip
+        ax.set_xlabel("x (downstream), m")
+        ax.set_ylabel("z (up), m")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6, ncol=3, loc="lower left")
+    fig.suptitle(f"HART II {v['case']}: tip-vortex centres in the PIV planes (hub frame)",
+                 fontsize=9)  # fmt: skip
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def write_figures(results: dict, folder: Path) -> list[Path]:
     """Draw the validation figures into ``folder``."""
-    return [figure_airloads(results, folder / "validation_airloads.png"),
-            figure_tips(results, folder / "validation_tips.png")]  # fmt: skip
+    out = [figure_airloads(results, folder / "validation_airloads.png"),
+           figure_tips(results, folder / "validation_tips.png")]  # fmt: skip
+    if vortex_cases(results):
+        out.append(figure_vortices(results, folder / "validation_vortices.png"))
+    return out
 
 
 def html_section(results: dict, figures: dict, img, table) -> str:
@@ -151,5 +212,9 @@ def html_section(results: dict, figures: dict, img, table) -> str:
                    "moment at 0.87 R: measured (markers) and computed (lines)."))  # fmt: skip
     out.append(img(figures["validation_tips"], "Blade-tip elastic flap and torsion: "
                    "measured (markers) and computed (lines)."))  # fmt: skip
+    if "validation_vortices" in figures:
+        out.append(img(figures["validation_vortices"], "Tip-vortex centres in the PIV planes "
+                       "of constant y: measured (filled) and the nearest computed crossing of "
+                       "the free wake (open), joined by the miss."))  # fmt: skip
     return "\n".join(out)
 
