@@ -4,15 +4,60 @@
 a ``meta`` record: the commit of the tree measured, whether it had uncommitted changes,
 the machine (CPUs, load averages before the write), Python and numpy versions and the
 time, so that files from different commits can be compared.
+
+Also what every benchmark script shares: its command line (:func:`parser`), the timers
+(:func:`best`, :func:`per_call`), and the import path of the reference implementations
+in ``tests/reference`` (importing this module puts the repository root on ``sys.path``;
+run by hand, a script has only its own folder there).
 """
 
 from __future__ import annotations
 
+import argparse
 import datetime
 import json
 import os
 import platform
+import sys
+import time
 from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+if str(REPO) not in sys.path:
+    sys.path.insert(1, str(REPO))  # after the script's own folder
+
+
+def parser(doc: str, smoke: str | None = None) -> argparse.ArgumentParser:
+    """Return a parser described by ``doc``'s first line, with ``--json PATH``.
+
+    With ``smoke`` (its help text), also ``--smoke``: the small size CI runs.
+    """
+    p = argparse.ArgumentParser(description=doc.splitlines()[0])
+    if smoke is not None:
+        p.add_argument("--smoke", action="store_true", help=smoke)
+    add_json_option(p)
+    return p
+
+
+def best(fn, repeat: int):
+    """Return ``(shortest wall time of repeat calls of fn (s), the last call's value)``."""
+    shortest, out = float("inf"), None
+    for _ in range(repeat):
+        t = time.perf_counter()
+        out = fn()
+        shortest = min(shortest, time.perf_counter() - t)
+    return shortest, out
+
+
+def per_call(fn, min_s: float) -> float:
+    """Return the mean wall time (s) of as many calls of ``fn`` as fill ``min_s``."""
+    n, t0 = 0, time.perf_counter()
+    while True:
+        fn()
+        n += 1
+        dt = time.perf_counter() - t0
+        if dt >= min_s:
+            return dt / n
 
 
 def add_json_option(parser) -> None:

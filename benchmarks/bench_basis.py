@@ -8,10 +8,9 @@ blade-mode / uniform (1 or less: the own-mode basis costs nothing in trim and st
 
 from __future__ import annotations
 
-import argparse
-import sys
 import time
-from pathlib import Path
+
+import _record
 
 from rotorlab.analyses.modes import rotating_modes
 from rotorlab.analyses.stability import stability
@@ -52,17 +51,12 @@ def run(repeat=3, rotor_name="bo105-smart"):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--smoke", action="store_true", help="one repeat")
-    p.add_argument("--json", type=Path, metavar="PATH", help="also write the numbers here")
+    p = _record.parser(__doc__, smoke="one repeat")
     args = p.parse_args()
     res = run(repeat=1 if args.smoke else 3)
     for stage, ratio in res["ratio_blade_over_uniform"].items():
         b, u = (res["best_s"][x][stage] for x in BASES)
         print(f"{stage:8s} blade modes {b:7.3f} s   uniform {u:7.3f} s   ratio {ratio:.2f}")
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
     _record.write(res, args.json)
 
 

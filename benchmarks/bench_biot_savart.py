@@ -8,25 +8,12 @@ included), against the CPU kernel in the same run.
 
 from __future__ import annotations
 
-import argparse
-import sys
-import time
-from pathlib import Path
-
+import _record
 import numba
 import numpy as np
 
 from rotorlab.aero.freewake.biot_savart import induced_velocity, induced_velocity_reference
 from rotorlab.aero.freewake.gpu import gpu_available, induced_velocity_gpu
-
-
-def _best(fn, repeat):
-    best = np.inf
-    for _ in range(repeat):
-        t = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t)
-    return best, out
 
 
 def run(n_targets=4000, n_segments=4000, repeat=3, numpy_targets=400):
@@ -42,16 +29,16 @@ def run(n_targets=4000, n_segments=4000, repeat=3, numpy_targets=400):
     out = {}
     for n in sorted({1, min(2, numba.config.NUMBA_NUM_THREADS)}):
         numba.set_num_threads(n)
-        t, v = _best(lambda: induced_velocity(targets, a, b, gamma, rc), repeat)
+        t, v = _record.best(lambda: induced_velocity(targets, a, b, gamma, rc), repeat)
         out[f"numba_{n}_thread_per_s"] = n_targets * n_segments / t
     numba.set_num_threads(threads)
     sub = targets[:numpy_targets]
-    t, r = _best(lambda: induced_velocity_reference(sub, a, b, gamma, rc), repeat)
+    t, r = _record.best(lambda: induced_velocity_reference(sub, a, b, gamma, rc), repeat)
     out["numpy_per_s"] = numpy_targets * n_segments / t
     np.testing.assert_allclose(v[:numpy_targets], r, rtol=0, atol=1e-12 * np.abs(r).max())
     if gpu_available():
         induced_velocity_gpu(targets[:8], a, b, gamma, rc)  # compile outside the timing
-        t, g = _best(lambda: induced_velocity_gpu(targets, a, b, gamma, rc), repeat)
+        t, g = _record.best(lambda: induced_velocity_gpu(targets, a, b, gamma, rc), repeat)
         np.testing.assert_allclose(g, v, rtol=0, atol=1e-12 * np.abs(v).max())
         out["gpu_per_s"] = n_targets * n_segments / t
         out["gpu_over_best_numba"] = out["gpu_per_s"] / max(
@@ -64,12 +51,7 @@ def run(n_targets=4000, n_segments=4000, repeat=3, numpy_targets=400):
 
 
 def main():
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--smoke", action="store_true", help="small size, as CI runs it")
-    _record.add_json_option(p)
+    p = _record.parser(__doc__, smoke="small size, as CI runs it")
     args = p.parse_args()
     res = run(800, 800, 2, 200) if args.smoke else run()
     _record.emit(res, args.json)

@@ -14,12 +14,9 @@ Both kernels give the same velocities (checked to 1e-12).
 
 from __future__ import annotations
 
-import argparse
 import os
-import sys
-import time
-from pathlib import Path
 
+import _record
 import numba
 import numpy as np
 
@@ -27,15 +24,6 @@ from rotorlab.aero.freewake.biot_savart import PARALLEL_MIN_INTERACTIONS, induce
 
 SIZES = (32, 64, 128, 256, 362, 512, 724, 1024, 1448, 2048, 2896, 4096)
 
-
-def _per_call(fn, min_s):
-    n, t0 = 0, time.perf_counter()
-    while True:
-        fn()
-        n += 1
-        dt = time.perf_counter() - t0
-        if dt >= min_s:
-            return dt / n
 
 
 def run(sizes=SIZES, repeat=5, min_s=0.02, threads=None) -> dict:
@@ -60,7 +48,7 @@ def run(sizes=SIZES, repeat=5, min_s=0.02, threads=None) -> dict:
             best = {False: np.inf, True: np.inf}
             for _ in range(repeat):
                 for p in (False, True):
-                    best[p] = min(best[p], _per_call(calls[p], min_s))
+                    best[p] = min(best[p], _record.per_call(calls[p], min_s))
             rows.append({"interactions": n * n, "serial_s": best[False],
                          "parallel_s": best[True],
                          "serial_over_parallel": best[False] / best[True]})  # fmt: skip
@@ -81,10 +69,8 @@ def run(sizes=SIZES, repeat=5, min_s=0.02, threads=None) -> dict:
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--smoke", action="store_true", help="three small sizes, one repeat")
+    p = _record.parser(__doc__, smoke="three small sizes, one repeat")
     p.add_argument("--repeat", type=int, default=5)
-    p.add_argument("--json", type=Path, metavar="PATH", help="also write the numbers here")
     args = p.parse_args()
     res = run((32, 128, 512), 1, 0.005) if args.smoke else run(repeat=args.repeat)
     print(f"numba threads {res['threads']}, load average {res['load_average_1min']:.2f}")
@@ -94,9 +80,6 @@ def main():
               f"{r['serial_over_parallel']:16.2f}")  # fmt: skip
     print(f"threads pay from {res['crossover_interactions'] or 'no measured size'} interactions "
           f"(PARALLEL_MIN_INTERACTIONS = {res['parallel_min_interactions_in_code']})")  # fmt: skip
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
     _record.write(res, args.json)
 
 

@@ -11,26 +11,13 @@ prints the ratio; on a loaded machine the default threads wait for each other.
 
 from __future__ import annotations
 
-import argparse
 import os
-import sys
-import time
-from pathlib import Path
 
+import _record
 import numpy as np
 from threadpoolctl import threadpool_info
 
 from rotorlab.threads import single_blas_thread
-
-
-def _per_call(fn, min_s):
-    n, t0 = 0, time.perf_counter()
-    while True:
-        fn()
-        n += 1
-        dt = time.perf_counter() - t0
-        if dt >= min_s:
-            return dt / n
 
 
 def run(n=361, repeat=7, min_s=0.05) -> dict:
@@ -47,9 +34,9 @@ def run(n=361, repeat=7, min_s=0.05) -> dict:
     best = {"default_threads": np.inf, "one_thread": np.inf}
     for _ in range(repeat):
         best["default_threads"] = min(
-            best["default_threads"], _per_call(lambda: np.linalg.solve(A, b), min_s)
+            best["default_threads"], _record.per_call(lambda: np.linalg.solve(A, b), min_s)
         )
-        best["one_thread"] = min(best["one_thread"], _per_call(one_thread, min_s))
+        best["one_thread"] = min(best["one_thread"], _record.per_call(one_thread, min_s))
     blas = [lib for lib in threadpool_info() if lib["user_api"] == "blas"]
     return {
         "n": n,
@@ -61,18 +48,14 @@ def run(n=361, repeat=7, min_s=0.05) -> dict:
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = _record.parser(__doc__)
     p.add_argument("--n", type=int, default=361)
-    p.add_argument("--json", type=Path, metavar="PATH", help="also write the numbers here")
     args = p.parse_args()
     res = run(args.n)
     b = res["best_s"]
     print(f"{res['n']} x {res['n']} solve, load average {res['load_average_1min']:.2f}: "
           f"{res['default_blas_threads']} BLAS threads {1e3 * b['default_threads']:.3f} ms, "
           f"one {1e3 * b['one_thread']:.3f} ms, ratio {res['speedup_one_thread']:.2f}")  # fmt: skip
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
     _record.write(res, args.json)
 
 

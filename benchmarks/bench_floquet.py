@@ -18,12 +18,11 @@ moments 10 N m).  Measured in one run:
 
 from __future__ import annotations
 
-import argparse
-import sys
 import time
-from pathlib import Path
 
+import _record
 import numpy as np
+from tests.reference.floquet import transition_matrix_by_columns
 
 from rotorlab.analyses.stability import (
     StabilitySettings,
@@ -36,22 +35,8 @@ from rotorlab.analyses.trim import trim
 from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import FlightCondition, WindTunnelTrim
 from rotorlab.solvers.eigen import quadratic_eigen
-from rotorlab.solvers.floquet import (
-    RK4,
-    Magnus,
-    transition_matrix,
-    transition_matrix_by_columns,
-)
+from rotorlab.solvers.floquet import RK4, Magnus, transition_matrix
 from rotorlab.structure.beam import StructureSettings
-
-
-def _best(fn, repeat):
-    best, out = float("inf"), None
-    for _ in range(repeat):
-        t = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t)
-    return best, out
 
 
 def mode_differences(result, reference, max_frequency=6.0):
@@ -88,8 +73,8 @@ def run(structure=None, steps=1024, repeat=5):
     rk4, magnus = StabilitySettings(integrator=RK4()), StabilitySettings()
     t_rk4 = t_mag = float("inf")
     for _ in range(repeat):
-        t_rk4 = min(t_rk4, _best(lambda: stability(tr, "floquet", rk4), 1)[0])
-        t_mag = min(t_mag, _best(lambda: stability(tr, "floquet", magnus), 1)[0])
+        t_rk4 = min(t_rk4, _record.best(lambda: stability(tr, "floquet", rk4), 1)[0])
+        t_mag = min(t_mag, _record.best(lambda: stability(tr, "floquet", magnus), 1)[0])
     old = stability(tr, "floquet", rk4)
     reference = stability(tr, "floquet", StabilitySettings(integrator=RK4(steps_per_cycle=128)))
     halving = {
@@ -110,10 +95,10 @@ def run(structure=None, steps=1024, repeat=5):
     def A(t):
         return state_matrices(*interp(om * t))
 
-    m_rk4 = _best(lambda: RK4().monodromy(A, T, fastest), max(1, repeat // 2))[0]
-    m_mag = _best(lambda: Magnus().monodromy(A, T, fastest), repeat)[0]
+    m_rk4 = _record.best(lambda: RK4().monodromy(A, T, fastest), max(1, repeat // 2))[0]
+    m_mag = _record.best(lambda: Magnus().monodromy(A, T, fastest), repeat)[0]
     variants = {
-        f"magnus{o}_{n}": _best(lambda o=o, n=n: Magnus(o, n).monodromy(A, T, fastest), repeat)[0]
+        f"magnus{o}_{n}": _record.best(lambda o=o, n=n: Magnus(o, n).monodromy(A, T, fastest), repeat)[0]
         for o, n in ((4, 128), (4, 256), (6, 256))
     }
 
@@ -157,12 +142,7 @@ def run(structure=None, steps=1024, repeat=5):
 
 
 def main():
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--smoke", action="store_true", help="small blade model, as CI runs it")
-    _record.add_json_option(p)
+    p = _record.parser(__doc__, smoke="small blade model, as CI runs it")
     args = p.parse_args()
     res = run(StructureSettings(3, 3, 2), steps=256, repeat=2) if args.smoke else run()
     _record.emit(res, args.json)

@@ -35,6 +35,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+import _record
+
 #: (rotor, advance ratio, shaft tilt deg): the seed study's free-wake cases.
 CASES = [
     ("bo105-baseline", 0.15, 2.0),
@@ -195,12 +197,12 @@ def _line(row: dict) -> str:
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    _record.add_json_option(p)
     p.add_argument("--case", type=int, action="append", choices=range(len(CASES)),
                    help="seed case index (0-3, the order of CASES); repeatable; default all")  # fmt: skip
     p.add_argument("--baseline-src", default=None, help="checkout to compare against")
     p.add_argument("--spread", action="store_true", help="also the coupling variants' spread")
     p.add_argument("--repeat", type=int, default=1, help="runs per tree and case (best kept)")
-    p.add_argument("--json", default=None, help="write the numbers here")
     p.add_argument("--child", type=int, default=None, help=argparse.SUPPRESS)
     p.add_argument("--variant", type=int, default=None, help=argparse.SUPPRESS)
     a = p.parse_args()
@@ -213,9 +215,6 @@ def main():
         cases = a.case if a.case is not None else range(len(CASES))
         res = compare(cases, a.baseline_src, a.repeat, a.spread)
     if a.json:
-        sys.path.insert(0, str(Path(__file__).resolve().parent))
-        import _record
-
         _record.write(res, Path(a.json))
 
 

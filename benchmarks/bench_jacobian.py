@@ -28,18 +28,15 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
+
+import _record
 
 
 def _best(fun, repeat):
+    """Return the shortest of ``repeat`` timed calls (s) after one warm-up call."""
     fun()  # warm caches and imports
-    best = float("inf")
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fun()
-        best = min(best, time.perf_counter() - t)
-    return best
+    return _record.best(fun, repeat)[0]
 
 
 def run(smoke=False, repeat=None, free_wake=False):
@@ -134,11 +131,11 @@ def compare(new, old):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    _record.add_json_option(p)
     p.add_argument("--smoke", action="store_true", help="small model, few repeats")
     p.add_argument("--repeat", type=int, default=None)
     p.add_argument("--free-wake", action="store_true", help="also time a free-wake trim")
     p.add_argument("--baseline-src", default=None, help="source tree to compare against")
-    p.add_argument("--json", default=None, help="write the result here")
     a = p.parse_args()
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     res = {"current": run(a.smoke, a.repeat, a.free_wake)}
@@ -149,9 +146,6 @@ def main():
         res = res["current"]
     text = json.dumps(res, indent=2)
     print(text)
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
     _record.write(res, Path(a.json) if a.json else None)
 
 

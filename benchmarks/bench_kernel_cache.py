@@ -12,13 +12,14 @@ and once with the filled one (load), interleaved, best of ``repeat``.
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
+
+import _record
 
 import rotorlab
 
@@ -65,9 +66,8 @@ def run(repeat=3) -> dict:
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = _record.parser(__doc__)
     p.add_argument("--repeat", type=int, default=3)
-    p.add_argument("--json", type=Path, metavar="PATH", help="also write the numbers here")
     args = p.parse_args()
     res = run(args.repeat)
     print(f"first call of a new process, best of {res['repeat']}, "
@@ -75,9 +75,6 @@ def main():
     for k, ratio in res["speedup_cached_over_compiled"].items():
         c, d = res["first_call_s"]["compiled"][k], res["first_call_s"]["cached"][k]
         print(f"  {k:8s} compiled {c:6.3f} s   from the cache {d:6.3f} s   {ratio:5.1f}x")
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
     _record.write(res, args.json)
 
 

@@ -12,13 +12,13 @@ time over rotorlab's.  Without pyBModes installed only rotorlab's time is report
 
 from __future__ import annotations
 
-import argparse
 import sys
 import tempfile
 import time
 import warnings
 from pathlib import Path
 
+import _record
 import numpy as np
 
 from rotorlab.analyses.modes import rotating_modes
@@ -97,10 +97,8 @@ def run(rotor_name="bo105-baseline", repeat=15, element_size=1 / 80, band_width=
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--smoke", action="store_true", help="few repeats, as CI runs it")
+    p = _record.parser(__doc__, smoke="few repeats, as CI runs it")
     p.add_argument("--rotor", default="bo105-baseline", help="bundled rotor name")
-    p.add_argument("--json", type=Path, metavar="PATH", help="also write the numbers here")
     args = p.parse_args()
     res = run(args.rotor, repeat=2 if args.smoke else 15)
     if "pybmodes_s" not in res:
@@ -115,9 +113,6 @@ def main():
             f"ratio pyBModes / rotorlab: {res['ratio_pybmodes_over_rotorlab']:.1f} "
             f"(largest frequency difference {res['max_relative_difference']:.1e})"
         )
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
     _record.write(res, args.json)
 
 

@@ -10,25 +10,12 @@ identical numbers (checked); the ratio of their best-of-N times is reported.
 
 from __future__ import annotations
 
-import argparse
-import sys
-import time
-from pathlib import Path
-
+import _record
 import numpy as np
+from tests.reference.complex_step import complex_step_jacobians
 
 from rotorlab.definition import load_rotor
 from rotorlab.structure.beam import StructureSettings, build_beam
-from rotorlab.structure.linearize import complex_step_jacobians
-
-
-def _best(fn, repeat):
-    best = np.inf
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
 
 
 def run(n_psi=64, repeat=5, settings=None):
@@ -51,8 +38,8 @@ def run(n_psi=64, repeat=5, settings=None):
             js.append(complex_step_jacobians(beam.residual, q[i], qd[i], qdd[i], theta_c=theta[i]))
         return np.array(rs), {k: np.array([j[k] for j in js]) for k in js[0]}
 
-    t_b, (r_b, j_b) = _best(batched, repeat)
-    t_l, (r_l, j_l) = _best(looped, repeat)
+    t_b, (r_b, j_b) = _record.best(batched, repeat)
+    t_l, (r_l, j_l) = _record.best(looped, repeat)
     np.testing.assert_allclose(r_b, r_l, rtol=1e-12, atol=1e-9)
     for k in j_b:
         np.testing.assert_allclose(j_b[k], j_l[k], rtol=1e-10, atol=1e-8)
@@ -67,12 +54,7 @@ def run(n_psi=64, repeat=5, settings=None):
 
 
 def main():
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--smoke", action="store_true", help="small size, as CI runs it")
-    _record.add_json_option(p)
+    p = _record.parser(__doc__, smoke="small size, as CI runs it")
     args = p.parse_args()
     res = run(n_psi=16, repeat=3, settings=StructureSettings(4, 4, 2)) if args.smoke else run()
     _record.emit(res, args.json)

@@ -12,13 +12,14 @@ matplotlib are not needed to describe a rotor).  The goal: under 0.4 s.
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import subprocess
 import sys
 import time
 from pathlib import Path
+
+import _record
 
 import rotorlab
 
@@ -74,10 +75,9 @@ def run(repeat=10, baseline_src: Path | None = None, command=COMMAND) -> dict:
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = _record.parser(__doc__)
     p.add_argument("--repeat", type=int, default=10)
     p.add_argument("--baseline-src", type=Path, metavar="DIR", help="src/ of a tree to compare")
-    p.add_argument("--json", type=Path, metavar="PATH", help="also write the numbers here")
     args = p.parse_args()
     res = run(args.repeat, args.baseline_src)
     print(f"{res['command']}: best of {res['repeat']}, load average {res['load_average_1min']:.2f}")
@@ -85,9 +85,6 @@ def main():
         print(f"  {name:9s} {t:6.3f} s   imports {', '.join(res['heavy_imports'][name]) or '-'}")
     if "speedup_this_over_baseline" in res:
         print(f"  speed-up  {res['speedup_this_over_baseline']:.2f}x")
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
     _record.write(res, args.json)
 
 

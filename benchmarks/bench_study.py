@@ -31,6 +31,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import _record
+
 
 def split(results: dict) -> dict:
     """Stage times (s) of a results dict, summed over its cases."""
@@ -172,13 +174,13 @@ def _profile_table(out: dict) -> str:
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    _record.add_json_option(p)
     p.add_argument("study", nargs="?", default="seed-forward-flight")
     p.add_argument("--workers", type=int)
     p.add_argument("--results", type=Path)
     p.add_argument("--command", action="store_true", help="time the rotorlab study command")
     p.add_argument("--baseline-src", type=Path, metavar="DIR", help="with --command")
     p.add_argument("--repeat", type=int, default=1, help="with --command")
-    p.add_argument("--json", type=Path, metavar="PATH", help="also write the numbers here")
     p.add_argument("--profile", action="store_true",
                    help="CPU by stage of the study in this process (cProfile, one worker)")  # fmt: skip
     a = p.parse_args()
@@ -191,9 +193,6 @@ def main():
         out = split(json.loads(a.results.read_text()))
     else:
         out = run(a.study, a.workers)
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
     if a.profile:
         _record.write(out, a.json)  # the table is printed
     else:

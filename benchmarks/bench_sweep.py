@@ -11,9 +11,10 @@ store.  The sweep issue's goal: at least 1.8x from the second worker.
 from __future__ import annotations
 
 import argparse
-import sys
 import tempfile
 from pathlib import Path
+
+import _record
 
 from rotorlab.analyses.sweep import run_sweep
 from rotorlab.definition.sweep import SweepDefinition
@@ -45,12 +46,9 @@ def run(workers=(1, 2), sweep: dict | None = None) -> dict:
 
 
 def main():
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--workers", default="1,2")
     _record.add_json_option(p)
+    p.add_argument("--workers", default="1,2")
     a = p.parse_args()
     _record.emit(run(tuple(int(w) for w in a.workers.split(","))), a.json)
 

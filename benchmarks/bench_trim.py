@@ -15,17 +15,15 @@ bo105-smart at mu = 0.25 (shaft 4 deg).
 
 from __future__ import annotations
 
-import argparse
-import sys
 import time
-from pathlib import Path
 
+import _record
 import numpy as np
+from tests.reference.shooting import periodic_shooting
 
 from rotorlab.analyses.trim import trim
 from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import FlightCondition, WindTunnelTrim
-from rotorlab.solvers.time_marching import periodic_shooting
 from rotorlab.structure.beam import StructureSettings
 
 
@@ -89,12 +87,7 @@ def run(structure=None, steps=256, repeat=1):
 
 
 def main():
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    import _record
-
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--smoke", action="store_true", help="small blade model, as CI runs it")
-    _record.add_json_option(p)
+    p = _record.parser(__doc__, smoke="small blade model, as CI runs it")
     args = p.parse_args()
     res = run(StructureSettings(3, 3, 2), steps=128) if args.smoke else run()
     _record.emit(res, args.json)

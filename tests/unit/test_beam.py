@@ -7,8 +7,8 @@ from rotorlab.analyses.modes import linear_matrices, static_equilibrium
 from rotorlab.definition import loads_rotor
 from rotorlab.operating_point import OperatingPoint
 from rotorlab.structure.beam import StructureSettings, build_beam
-from rotorlab.structure.linearize import complex_step_jacobians
 from rotorlab.structure.shapes import bending_basis, cantilever_eigenvalue, torsion_basis
+from tests.reference.complex_step import complex_step_jacobians
 
 SMALL = StructureSettings(n_flap=4, n_lag=3, n_torsion=2)
 

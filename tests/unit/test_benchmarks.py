@@ -1,6 +1,7 @@
 """Benchmarks in smoke mode: they run, agree with the naive path, and report a ratio."""
 
 import importlib.util
+import sys
 from pathlib import Path
 
 import pytest
@@ -9,7 +10,12 @@ BENCHMARKS = Path(__file__).resolve().parents[2] / "benchmarks"
 
 
 def _load(name):
-    """Import ``benchmarks/<name>.py`` (the folder is not a package)."""
+    """Import ``benchmarks/<name>.py`` (the folder is not a package).
+
+    Its folder goes on ``sys.path``, where a script run by hand finds ``_record.py``.
+    """
+    if str(BENCHMARKS) not in sys.path:
+        sys.path.append(str(BENCHMARKS))
     spec = importlib.util.spec_from_file_location(name, BENCHMARKS / f"{name}.py")
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)

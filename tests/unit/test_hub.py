@@ -11,7 +11,7 @@ from rotorlab.errors import DefinitionError
 from rotorlab.model import RotorModel
 from rotorlab.operating_point import OperatingPoint
 from rotorlab.structure.beam import StructureSettings, build_beam
-from rotorlab.structure.linearize import complex_step_jacobians
+from tests.reference.complex_step import complex_step_jacobians
 from tests.unit.test_beam import _assert_matches_finite_differences, _state
 
 SMALL = StructureSettings(n_flap=3, n_lag=3, n_torsion=2)

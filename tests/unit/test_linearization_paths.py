@@ -19,7 +19,8 @@ from rotorlab.aero.greenberg import (
     section_load_derivatives,
     section_loads,
 )
-from rotorlab.structure.linearize import Dual, complex_step_jacobians
+from rotorlab.structure.linearize import Dual
+from tests.reference.complex_step import complex_step_jacobians
 
 H = 1e-30
 NACA = AnalyticCoefficients(

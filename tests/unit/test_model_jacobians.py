@@ -8,7 +8,7 @@ from rotorlab.definition import load_rotor
 from rotorlab.model import RotorModel
 from rotorlab.operating_point import OperatingPoint
 from rotorlab.structure.beam import StructureSettings
-from rotorlab.structure.linearize import complex_step_jacobians
+from tests.reference.complex_step import complex_step_jacobians
 
 
 @pytest.fixture(scope="module")

@@ -78,7 +78,7 @@ def hb_and_shooting(model, op, harmonics=12, steps=256):
     """
     import numpy as np
 
-    from rotorlab.solvers.time_marching import periodic_shooting
+    from tests.reference.shooting import periodic_shooting
 
     hb = model.periodic_response(op, harmonics=harmonics, tol=1e-9)
     n = model.beam.n_dof

@@ -46,7 +46,7 @@ class FloquetResult:
     vectors: np.ndarray
 
 
-def transition_matrix(A_samples, period: float) -> np.ndarray:
+def transition_matrix(A_samples, period: float, initial=None) -> np.ndarray:
     """Transition matrix over one period by RK4 with all columns integrated together.
 
     Parameters
@@ -56,11 +56,18 @@ def transition_matrix(A_samples, period: float) -> np.ndarray:
         steps.
     period : float
         ``T`` (s).
+    initial : (m,) or (m, k) array, optional
+        The state(s) at ``t = 0``, integrated as one batch (default the identity, whose
+        trajectory is the transition matrix).
+
+    Returns
+    -------
+    array shaped like ``initial``
+        The state(s) at ``t = period``.
     """
     n_steps = (A_samples.shape[0] - 1) // 2
     h = period / n_steps
-    m = A_samples.shape[-1]
-    phi = np.eye(m)
+    phi = np.eye(A_samples.shape[-1]) if initial is None else np.asarray(initial, float)
     for k in range(n_steps):
         a0, am, a1 = A_samples[2 * k], A_samples[2 * k + 1], A_samples[2 * k + 2]
         k1 = a0 @ phi
@@ -69,25 +76,6 @@ def transition_matrix(A_samples, period: float) -> np.ndarray:
         k4 = a1 @ (phi + h * k3)
         phi = phi + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
     return phi
-
-
-def transition_matrix_by_columns(A_samples, period: float) -> np.ndarray:
-    """Integrate the same one column at a time (the naive reference of the benchmark)."""
-    m = A_samples.shape[-1]
-    n_steps = (A_samples.shape[0] - 1) // 2
-    h = period / n_steps
-    cols = []
-    for j in range(m):
-        y = np.eye(m)[:, j]
-        for k in range(n_steps):
-            a0, am, a1 = A_samples[2 * k], A_samples[2 * k + 1], A_samples[2 * k + 2]
-            k1 = a0 @ y
-            k2 = am @ (y + 0.5 * h * k1)
-            k3 = am @ (y + 0.5 * h * k2)
-            k4 = a1 @ (y + h * k3)
-            y = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        cols.append(y)
-    return np.stack(cols, axis=1)
 
 
 def _commutator(x, y):
@@ -166,8 +154,34 @@ def magnus_transition_matrix(A, period: float, steps: int, order: int = 6, chunk
     return phi
 
 
+class _FixedStepIntegrator:
+    """What the two integrators share: the step rule and the public ``monodromy``.
+
+    A subclass has the fields ``steps`` and ``steps_per_cycle`` and implements
+    ``_transition(A, period, steps)``.
+    """
+
+    steps: int
+    steps_per_cycle: float
+
+    def step_count(self, fastest_cycles: float = 0.0) -> int:
+        """Return the steps per period for a fastest mode of ``fastest_cycles`` cycles per period."""
+        return max(self.steps, int(np.ceil(self.steps_per_cycle * fastest_cycles)))
+
+    def monodromy(self, A, period: float, fastest_cycles: float = 0.0):
+        """Return ``(transition matrix over one period, steps)``.
+
+        ``A(t)``: ``t`` a (k,) array of times (s), returns the (k, m, m) matrices.
+        """
+        steps = self.step_count(fastest_cycles)
+        return self._transition(A, period, steps), steps
+
+    def _transition(self, A, period: float, steps: int) -> np.ndarray:
+        raise NotImplementedError
+
+
 @dataclass(frozen=True)
-class Magnus:
+class Magnus(_FixedStepIntegrator):
     """Magnus integrator of the transition matrix (stiffness-independent step).
 
     Attributes
@@ -198,18 +212,12 @@ class Magnus:
         """Short name (``"magnus6"``)."""
         return f"magnus{self.order}"
 
-    def step_count(self, fastest_cycles: float = 0.0) -> int:
-        """Return the steps per period for a fastest mode of ``fastest_cycles`` cycles per period."""
-        return max(self.steps, int(np.ceil(self.steps_per_cycle * fastest_cycles)))
-
-    def monodromy(self, A, period: float, fastest_cycles: float = 0.0):
-        """Return ``(transition matrix over one period, steps)``; ``A`` as above."""
-        steps = self.step_count(fastest_cycles)
-        return magnus_transition_matrix(A, period, steps, self.order), steps
+    def _transition(self, A, period: float, steps: int) -> np.ndarray:
+        return magnus_transition_matrix(A, period, steps, self.order)
 
 
 @dataclass(frozen=True)
-class RK4:
+class RK4(_FixedStepIntegrator):
     """Classic fixed-step RK4 of the transition matrix (the step resolves the fastest mode).
 
     Attributes
@@ -233,15 +241,10 @@ class RK4:
         """Short name (``"rk4"``)."""
         return "rk4"
 
-    def step_count(self, fastest_cycles: float = 0.0) -> int:
-        """Return the steps per period for a fastest mode of ``fastest_cycles`` cycles per period."""
-        return max(self.steps, int(np.ceil(self.steps_per_cycle * fastest_cycles)))
-
-    def monodromy(self, A, period: float, fastest_cycles: float = 0.0):
-        """Return ``(transition matrix over one period, steps)``; ``A(t)`` at all nodes at once."""
-        steps = self.step_count(fastest_cycles)
+    def _transition(self, A, period: float, steps: int) -> np.ndarray:
+        # ``A(t)`` at all the RK4 nodes and mid-points at once.
         t = np.linspace(0.0, period, 2 * steps + 1)
-        return transition_matrix(np.asarray(A(t)), period), steps
+        return transition_matrix(np.asarray(A(t)), period)
 
 
 def floquet_from_monodromy(phi, period: float) -> FloquetResult:

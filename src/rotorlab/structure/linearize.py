@@ -1,52 +1,18 @@
-"""Linearization of the blade residual: complex step and forward-mode dual numbers.
+"""Linearization of the blade residual by forward-mode dual numbers.
 
-``dR/dq = Im R(q + i h e_k) / h`` is exact to round-off for any analytic residual
-(Squire & Trapp, SIAM Review 40, 1998; Martins, Sturdza & Alonso, ACM TOMS 29, 2003), so
-trim, stability and modes all use the linearization of the one residual, never a second
-hand-written one.  :func:`complex_step_jacobians` evaluates all ``n`` perturbations in
-one batched call.  The assembled Jacobians (``BeamModel.jacobians``,
-:func:`nodal_jacobians`) differentiate the pointwise nodal densities instead by forward
-mode (:class:`Dual`: the value once, the derivatives with respect to every nodal input
-alongside it), exact to round-off too, from the same residual code.
+Trim, stability and modes all use the linearization of the one residual, never a second
+hand-written one.  The assembled Jacobians (``BeamModel.jacobians``,
+:func:`nodal_jacobians`) differentiate the pointwise nodal densities by forward mode
+(:class:`Dual`: the value once, the derivatives with respect to every nodal input
+alongside it), exact to round-off, from the same residual code.  The tests check them
+against complex step, ``dR/dq = Im R(q + i h e_k) / h``, exact to round-off for any
+analytic residual too (Squire & Trapp, SIAM Review 40, 1998; Martins, Sturdza & Alonso,
+ACM TOMS 29, 2003), in its batched form in ``tests/reference/complex_step.py``.
 """
 
 from __future__ import annotations
 
 import numpy as np
-
-_H = 1e-30
-
-
-def complex_step_jacobians(fun, q, qd, qdd, wrt=("q", "qd", "qdd"), **kwargs):
-    """Jacobians of ``fun(q, qd, qdd, **kwargs)`` with respect to the chosen arguments.
-
-    Parameters
-    ----------
-    fun : callable
-        Batched residual ``(..., n) -> (..., n)``, complex-safe.
-    q, qd, qdd : (..., n) arrays
-        Point of linearization (batched over leading axes).
-    wrt : tuple of {"q", "qd", "qdd"}
-        Which Jacobians to return.
-    **kwargs
-        Passed to ``fun``; array values must broadcast against the leading axes.
-
-    Returns
-    -------
-    dict of str -> (..., n, n) array
-        ``J[..., i, k] = dR_i / dx_k``.
-    """
-    base = {"q": np.asarray(q, float), "qd": np.asarray(qd, float), "qdd": np.asarray(qdd, float)}
-    n = base["q"].shape[-1]
-    eye = np.eye(n) * (1j * _H)
-    kw = {k: (np.asarray(v)[..., None] if np.ndim(v) else v) for k, v in kwargs.items()}
-    out = {}
-    for name in wrt:
-        args = {k: np.broadcast_to(v[..., None, :], (*v.shape[:-1], n, n)) for k, v in base.items()}
-        args[name] = args[name] + eye
-        res = fun(args["q"], args["qd"], args["qdd"], **kw)  # (..., k, i)
-        out[name] = np.swapaxes(res.imag / _H, -1, -2)
-    return out
 
 
 class _RecordingDict(dict):
