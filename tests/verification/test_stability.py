@@ -135,7 +135,17 @@ def _rigid_state(mu, cutout=0.0, inflow=None, lambda_i=0.0):
     )
     basis = FourierBasis(1, 8)
     zero = np.zeros((basis.n_coefficients, model.beam.n_dof))
-    hb = HarmonicBalanceResult(zero, np.zeros(0), basis, True, "zero state", 0, 0, 0, 0.0)
+    hb = HarmonicBalanceResult(
+        zero,
+        np.zeros(0),
+        basis,
+        success=True,
+        message="zero state",
+        nit=0,
+        nfev=0,
+        njev=0,
+        residual_norm=0.0,
+    )
     op = OperatingPoint(
         theta0=0.0,
         theta1c=0.0,

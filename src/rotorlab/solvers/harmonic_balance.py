@@ -20,13 +20,17 @@ import numpy as np
 from ..errors import ConvergenceError
 from ..threads import single_blas_thread
 from .fourier import FourierBasis
+from .newton import NewtonReport
 
 _H = 1e-30
 
 
 @dataclass
-class HarmonicBalanceResult:
-    """Converged periodic solution.
+class HarmonicBalanceResult(NewtonReport):
+    """Converged periodic solution, with the :class:`NewtonReport` fields (keywords).
+
+    ``nit`` counts the Newton steps taken with a fresh or a kept Jacobian;
+    ``residual_norm`` and ``history`` are the scaled residual norm.
 
     Attributes
     ----------
@@ -35,15 +39,6 @@ class HarmonicBalanceResult:
     parameters : (n_p,) array
         Extra unknowns.
     basis : FourierBasis
-    success : bool
-    message : str
-    nit, nfev, njev : int
-        Newton steps taken (with a fresh or a kept Jacobian), residual and Jacobian
-        evaluations.
-    residual_norm : float
-        Final scaled residual norm.
-    history : list of float
-        Scaled residual norm at each iterate.
     jacobian : (n_x, n_x) array or None
         The last Jacobian the Newton iteration evaluated (scaled rows); a warm-started
         solve of a nearby problem can reuse it (``jacobian0``).
@@ -52,13 +47,6 @@ class HarmonicBalanceResult:
     coefficients: np.ndarray
     parameters: np.ndarray
     basis: FourierBasis
-    success: bool
-    message: str
-    nit: int
-    nfev: int
-    njev: int
-    residual_norm: float
-    history: list = field(default_factory=list)
     jacobian: np.ndarray | None = field(default=None, repr=False)
 
     def samples(self, rate, psi=None):
@@ -280,7 +268,17 @@ def solve_harmonic_balance(
             progress(it, norm)
     if norm <= tol:
         return HarmonicBalanceResult(
-            X_q, X_p, basis, True, "converged", it, nfev, njev, norm, history, A
+            X_q,
+            X_p,
+            basis,
+            A,
+            success=True,
+            message="converged",
+            nit=it,
+            nfev=nfev,
+            njev=njev,
+            residual_norm=norm,
+            history=history,
         )
     raise ConvergenceError(
         f"harmonic balance did not converge in {njev} Newton iterations and {it} steps "

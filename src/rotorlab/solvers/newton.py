@@ -9,14 +9,12 @@ import numpy as np
 from ..errors import ConvergenceError
 
 
-@dataclass
-class NewtonResult:
-    """Outcome of :func:`newton`.
+@dataclass(kw_only=True)
+class NewtonReport:
+    """How a Newton iteration ended, shared by the solvers' results (keyword fields).
 
     Attributes
     ----------
-    x : array
-        Solution.
     success : bool
         Whether the tolerance was met.
     message : str
@@ -24,12 +22,11 @@ class NewtonResult:
     nit, nfev, njev : int
         Iterations, residual and Jacobian evaluations.
     residual_norm : float
-        Final ``||F(x)||_2``.
+        Final residual norm (the solver's own scaling).
     history : list of float
-        ``||F||_2`` at every iterate, first to last.
+        The residual norm at every iterate, first to last.
     """
 
-    x: np.ndarray
     success: bool
     message: str
     nit: int
@@ -37,6 +34,16 @@ class NewtonResult:
     njev: int
     residual_norm: float
     history: list = field(default_factory=list)
+
+
+@dataclass
+class NewtonResult(NewtonReport):
+    """Outcome of :func:`newton`: the solution ``x`` and the :class:`NewtonReport` fields.
+
+    ``residual_norm`` and ``history`` are ``||F||_2``.
+    """
+
+    x: np.ndarray
 
 
 def newton(fun, jac, x0, tol=1e-10, max_iter=50, scale=None) -> NewtonResult:
@@ -68,9 +75,9 @@ def newton(fun, jac, x0, tol=1e-10, max_iter=50, scale=None) -> NewtonResult:
     norm = float(np.linalg.norm(F))
     history = [norm]
     target = tol * max(1.0, norm if scale is None else scale)
-    for it in range(1, max_iter + 1):
-        if norm <= target:
-            return NewtonResult(x, True, "converged", it - 1, nfev, njev, norm, history)
+    nit = 0
+    while norm > target and nit < max_iter:
+        nit += 1
         J = jac(x)
         njev += 1
         step = np.linalg.solve(J, -F)
@@ -86,7 +93,16 @@ def newton(fun, jac, x0, tol=1e-10, max_iter=50, scale=None) -> NewtonResult:
         x, F, norm = x_new, F_new, new_norm
         history.append(norm)
     if norm <= target:
-        return NewtonResult(x, True, "converged", max_iter, nfev, njev, norm, history)
+        return NewtonResult(
+            x,
+            success=True,
+            message="converged",
+            nit=nit,
+            nfev=nfev,
+            njev=njev,
+            residual_norm=norm,
+            history=history,
+        )
     raise ConvergenceError(
         f"Newton did not converge in {max_iter} iterations (||F|| = {norm:.3e} > {target:.3e})",
         history,
