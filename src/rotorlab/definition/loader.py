@@ -63,10 +63,43 @@ _COUNT_LIMITS = {
 }
 
 
+def bundled_names(folder: str) -> list[str]:
+    """Names of the definition files shipped with rotorlab in ``rotorlab/data/<folder>``."""
+    files = resources.files("rotorlab.data") / folder
+    return sorted(p.name[:-5] for p in files.iterdir() if p.name.endswith(".toml"))
+
+
 def bundled_rotor_names() -> list[str]:
     """Names of the rotors shipped with rotorlab (``rotorlab describe NAME``)."""
-    folder = resources.files("rotorlab.data") / "rotors"
-    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".toml"))
+    return bundled_names("rotors")
+
+
+def read_definition(name_or_path: str | Path, model: type[BaseModel], what: str, folder: str):
+    """Read and validate a ``what`` file ("study", "sweep"), or a bundled one by name.
+
+    ``model`` validates the TOML's table; ``folder`` is where the bundled ones are
+    (``rotorlab/data/<folder>``).  Returns ``(definition, path of the file read)``.
+
+    Raises
+    ------
+    DefinitionError
+        No such file or bundled name, or every problem the validation found.
+    """
+    text = str(name_or_path)
+    path = Path(text)
+    if not path.is_file():
+        names = bundled_names(folder)
+        if text not in names:
+            raise DefinitionError(
+                [Problem("", text, f"no such {what} file, and not a bundled {what} name "
+                         f"(bundled: {', '.join(names)})", "<command line>")]
+            )  # fmt: skip
+        path = Path(str(resources.files("rotorlab.data") / folder / f"{text}.toml"))
+    raw = read_toml(path, what)
+    try:
+        return model.model_validate(raw), path
+    except ValidationError as exc:
+        raise DefinitionError(_problems_from_validation(exc, str(path))) from None
 
 
 def resolve_rotor_path(

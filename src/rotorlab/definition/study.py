@@ -26,11 +26,10 @@ Rotors are bundled names or files relative to the study file, in its folder or b
 
 from __future__ import annotations
 
-from importlib import resources
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import Field, ValidationError, model_validator
+from pydantic import Field, model_validator
 
 from ..errors import DefinitionError, Problem
 from .base import DefinitionModel, Name, NotTiny, Positive
@@ -129,8 +128,9 @@ class StudyDefinition(DefinitionModel):
 
 def bundled_study_names() -> list[str]:
     """Names of the studies shipped with rotorlab."""
-    folder = resources.files("rotorlab.data") / "studies"
-    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".toml"))
+    from .loader import bundled_names
+
+    return bundled_names("studies")
 
 
 def load_study(
@@ -147,22 +147,9 @@ def load_study(
     DefinitionError
         Every problem found (field, value, what is allowed).
     """
-    from .loader import _problems_from_validation, load_rotor, read_toml, resolve_rotor_path
+    from .loader import load_rotor, read_definition, resolve_rotor_path
 
-    text = str(name_or_path)
-    path = Path(text)
-    if not path.is_file():
-        if text not in bundled_study_names():
-            raise DefinitionError(
-                [Problem("", text, "no such study file, and not a bundled study name "
-                         f"(bundled: {', '.join(bundled_study_names())})", "<command line>")]
-            )  # fmt: skip
-        path = Path(str(resources.files("rotorlab.data") / "studies" / f"{text}.toml"))
-    raw = read_toml(path, "study")
-    try:
-        study = StudyDefinition.model_validate(raw)
-    except ValidationError as exc:
-        raise DefinitionError(_problems_from_validation(exc, str(path))) from None
+    study, path = read_definition(name_or_path, StudyDefinition, "study", "studies")
     problems, seen, loaded = [], {}, []
     for i, entry in enumerate(study.rotors):
         try:

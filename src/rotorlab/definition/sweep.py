@@ -29,7 +29,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import Field, ValidationError, model_validator
+from pydantic import Field, model_validator
 
 from ..errors import DefinitionError, Problem
 from .base import DefinitionModel, Finite, Name, Positive
@@ -203,29 +203,9 @@ def load_sweep(path: str | Path, allow_outside: bool = False) -> tuple[SweepDefi
     DefinitionError
         Every problem found (field, value, what is allowed).
     """
-    from importlib import resources
+    from .loader import read_definition, resolve_rotor_path
 
-    from .loader import _problems_from_validation, read_toml, resolve_rotor_path
-
-    p = Path(str(path))
-    if not p.is_file():
-        bundled = resources.files("rotorlab.data") / "sweeps" / f"{path}.toml"
-        if not bundled.is_file():
-            names = sorted(
-                f.name[:-5]
-                for f in (resources.files("rotorlab.data") / "sweeps").iterdir()
-                if f.name.endswith(".toml")
-            )
-            raise DefinitionError(
-                [Problem("", str(path), "no such sweep file, and not a bundled sweep "
-                         f"(bundled: {', '.join(names)})", "<command line>")]
-            )  # fmt: skip
-        p = Path(str(bundled))
-    raw = read_toml(p, "sweep")
-    try:
-        sweep = SweepDefinition.model_validate(raw)
-    except ValidationError as exc:
-        raise DefinitionError(_problems_from_validation(exc, str(p))) from None
+    sweep, p = read_definition(path, SweepDefinition, "sweep", "sweeps")
     problems = []
     for field in ("rotor", "reference_rotor"):
         entry = getattr(sweep, field)
