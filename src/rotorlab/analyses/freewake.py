@@ -355,9 +355,9 @@ def free_wake_trim(
         wake=solution,
         history=history,
         converged=converged,
-        wall_time_s=time.perf_counter() - t0,
         coupling=coupling,
         linear_time_s=t_linear,
+        wall_time_s=time.perf_counter() - t0,
     )
 
 
