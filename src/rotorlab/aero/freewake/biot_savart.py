@@ -89,14 +89,50 @@ def induced_velocity_reference(targets, start, end, gamma, core_radius, core=Non
 PARALLEL_MIN_INTERACTIONS = 4_000_000
 
 
+def segment_velocity(px, py, pz, ax, ay, az, bx, by, bz, gamma, rc2, code):
+    """Return ``4 pi`` times the velocity at ``P`` of one segment ``A -> B`` (three floats).
+
+    The arithmetic of both compiled kernels, the CPU one below and the GPU one
+    (``rotorlab.aero.freewake.gpu``), each compiling this function for its target and
+    inlining it: ``rc2`` is ``r_c^2`` and ``code`` the core's kernel code, a compile-time
+    constant of the caller, so the core selection folds away.  The expression is arranged
+    for one square root and one division per interaction,
+    ``v = Gamma dot' / (|r1| |r2| sqrt(|r0|^4 r_c^4 + |r1 x r2|^4))`` times ``r1 x r2`` for
+    the Vatistas n = 2 core.
+    """
+    r1x, r1y, r1z = px - ax, py - ay, pz - az
+    r2x, r2y, r2z = px - bx, py - by, pz - bz
+    r0x, r0y, r0z = r1x - r2x, r1y - r2y, r1z - r2z
+    cx = r1y * r2z - r1z * r2y
+    cy = r1z * r2x - r1x * r2z
+    cz = r1x * r2y - r1y * r2x
+    c2 = cx * cx + cy * cy + cz * cz
+    l0 = r0x * r0x + r0y * r0y + r0z * r0z
+    n1 = math.sqrt(r1x * r1x + r1y * r1y + r1z * r1z) + 1e-150
+    n2 = math.sqrt(r2x * r2x + r2y * r2y + r2z * r2z) + 1e-150
+    # r0 . (r1/|r1| - r2/|r2|) times |r1| |r2|
+    dot = (r0x * r1x + r0y * r1y + r0z * r1z) * n2 - (r0x * r2x + r0y * r2y + r0z * r2z) * n1
+    if code == 2:
+        # |r0|^2 (r_c^4 + h^4)^(1/2) with h^2 = c2 / |r0|^2
+        den = math.sqrt(l0 * l0 * rc2 * rc2 + c2 * c2)
+    elif code > 0:
+        den = l0 * (rc2**code + (c2 / l0) ** code) ** (1.0 / code)
+    else:
+        h2 = c2 / l0 + 1e-300 * rc2
+        den = l0 * h2 / -math.expm1(-1.25643 * h2 / rc2)
+    coef = gamma * dot / (n1 * n2 * den)
+    return coef * cx, coef * cy, coef * cz
+
+
+_segment_velocity_cpu = numba.njit(inline="always")(segment_velocity)
+
+
 def _make_kernel(code: int, parallel: bool):
     """Compile the kernel for one core model, parallel over targets or serial.
 
     ``code`` is a compile-time constant, so the core selection folds away and the inner
-    loop has no branch at all.  Inputs are separate coordinate arrays (structure of
-    arrays) and the expression is arranged for one square root and one division per
-    interaction, ``v = Gamma dot' / (|r1| |r2| sqrt(|r0|^4 r_c^4 + |r1 x r2|^4))`` times
-    ``r1 x r2`` for the Vatistas n = 2 core, so LLVM vectorizes the segment loop.
+    loop (:func:`segment_velocity`, inlined) has no branch at all.  Inputs are separate
+    coordinate arrays (structure of arrays), so LLVM vectorizes the segment loop.
     ``fastmath`` (Vatistas cores) is safe here: no input or intermediate is NaN or
     infinite (the length floors see to it), and reassociation changes results at round-off
     only (tested against the reference to 1e-12).
@@ -125,33 +161,12 @@ def _make_kernel(code: int, parallel: bool):
             sbx, sby, sbz = bx[lo : lo + n_s], by[lo : lo + n_s], bz[lo : lo + n_s]
             sg, src2 = gamma[lo : lo + n_s], rc2[lo : lo + n_s]
             for s in range(n_s):
-                r1x, r1y, r1z = px - sax[s], py - say[s], pz - saz[s]
-                r2x, r2y, r2z = px - sbx[s], py - sby[s], pz - sbz[s]
-                r0x, r0y, r0z = r1x - r2x, r1y - r2y, r1z - r2z
-                cx = r1y * r2z - r1z * r2y
-                cy = r1z * r2x - r1x * r2z
-                cz = r1x * r2y - r1y * r2x
-                c2 = cx * cx + cy * cy + cz * cz
-                l0 = r0x * r0x + r0y * r0y + r0z * r0z
-                n1 = math.sqrt(r1x * r1x + r1y * r1y + r1z * r1z) + 1e-150
-                n2 = math.sqrt(r2x * r2x + r2y * r2y + r2z * r2z) + 1e-150
-                # r0 . (r1/|r1| - r2/|r2|) times |r1| |r2|
-                dot = (r0x * r1x + r0y * r1y + r0z * r1z) * n2 - (
-                    r0x * r2x + r0y * r2y + r0z * r2z
-                ) * n1
-                if code == 2:
-                    # |r0|^2 (r_c^4 + h^4)^(1/2) with h^2 = c2 / |r0|^2
-                    den = math.sqrt(l0 * l0 * src2[s] * src2[s] + c2 * c2)
-                elif code > 0:
-                    den = l0 * (src2[s] ** code + (c2 / l0) ** code) ** (1.0 / code)
-                else:
-                    eps = 1e-300 * src2[s]
-                    h2 = c2 / l0 + eps
-                    den = l0 * h2 / -math.expm1(-1.25643 * h2 / src2[s])
-                coef = sg[s] * dot / (n1 * n2 * den)
-                vx += coef * cx
-                vy += coef * cy
-                vz += coef * cz
+                wx, wy, wz = _segment_velocity_cpu(
+                    px, py, pz, sax[s], say[s], saz[s], sbx[s], sby[s], sbz[s], sg[s], src2[s], code
+                )
+                vx += wx
+                vy += wy
+                vz += wz
             out[t, 0] = vx * inv4pi
             out[t, 1] = vy * inv4pi
             out[t, 2] = vz * inv4pi

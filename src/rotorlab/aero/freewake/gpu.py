@@ -2,10 +2,11 @@
 
 One thread per target; the segments are staged through shared memory in tiles of
 ``TILE`` (one per thread of the block), so each segment is read from global memory once
-per block instead of once per target.  The arithmetic is the CPU kernel's
-(``rotorlab.aero.freewake.biot_savart``, Katz & Plotkin eq. 2.68 with a regularized core),
-fp64, without branches in the segment loop: a target on a segment, on its extension or at
-an end point gets zero, never NaN.
+per block instead of once per target.  The arithmetic is the CPU kernel's own function,
+``rotorlab.aero.freewake.biot_savart.segment_velocity`` (Katz & Plotkin eq. 2.68 with a
+regularized core) compiled as a CUDA device function, fp64, without data-dependent
+branches in the segment loop: a target on a segment, on its extension or at an end point
+gets zero, never NaN.
 
 Nothing needs a GPU: :func:`gpu_available` is False without one (and under numba's CUDA
 simulator, which runs the kernel on the CPU only for testing), and the wake solver then
@@ -20,7 +21,7 @@ import math
 import numba
 import numpy as np
 
-from .biot_savart import _core_code, _flat_groups
+from .biot_savart import _core_code, _flat_groups, segment_velocity
 
 try:  # the CUDA target is optional; the kernel refers to this module-level name
     from numba import cuda
@@ -56,6 +57,9 @@ def gpu_available() -> bool:
 
 
 def _make_kernel(code: int):
+    # The CPU kernel's arithmetic, compiled as a device function with the kernel's flags.
+    segment = cuda.jit(device=True, fastmath=code > 0)(segment_velocity)
+
     @cuda.jit(fastmath=code > 0)
     def kernel(tx, ty, tz, ax, ay, az, bx, by, bz, gamma, rc2, per_group, out):  # pragma: no cover
         # Grid (target blocks of a group, groups): a block's targets share one group.
@@ -85,31 +89,13 @@ def _make_kernel(code: int):
                 sh[7, lane] = rc2[j]
             cuda.syncthreads()
             for s in range(min(TILE, n_s - base)):
-                r1x, r1y, r1z = px - sh[0, s], py - sh[1, s], pz - sh[2, s]
-                r2x, r2y, r2z = px - sh[3, s], py - sh[4, s], pz - sh[5, s]
-                r0x, r0y, r0z = r1x - r2x, r1y - r2y, r1z - r2z
-                cx = r1y * r2z - r1z * r2y
-                cy = r1z * r2x - r1x * r2z
-                cz = r1x * r2y - r1y * r2x
-                c2 = cx * cx + cy * cy + cz * cz
-                l0 = r0x * r0x + r0y * r0y + r0z * r0z
-                n1 = math.sqrt(r1x * r1x + r1y * r1y + r1z * r1z) + 1e-150
-                n2 = math.sqrt(r2x * r2x + r2y * r2y + r2z * r2z) + 1e-150
-                dot = (r0x * r1x + r0y * r1y + r0z * r1z) * n2 - (
-                    r0x * r2x + r0y * r2y + r0z * r2z
-                ) * n1
-                rc2s = sh[7, s]
-                if code == 2:
-                    den = math.sqrt(l0 * l0 * rc2s * rc2s + c2 * c2)
-                elif code > 0:
-                    den = l0 * (rc2s**code + (c2 / l0) ** code) ** (1.0 / code)
-                else:
-                    h2 = c2 / l0 + 1e-300 * rc2s
-                    den = l0 * h2 / -math.expm1(-1.25643 * h2 / rc2s)
-                coef = sh[6, s] * dot / (n1 * n2 * den)
-                vx += coef * cx
-                vy += coef * cy
-                vz += coef * cz
+                wx, wy, wz = segment(
+                    px, py, pz, sh[0, s], sh[1, s], sh[2, s], sh[3, s], sh[4, s], sh[5, s],
+                    sh[6, s], sh[7, s], code
+                )  # fmt: skip
+                vx += wx
+                vy += wy
+                vz += wz
             cuda.syncthreads()
         if local < per_group:
             inv4pi = 1.0 / (4.0 * math.pi)
