@@ -23,18 +23,15 @@ import math
 import numpy as np
 import pytest
 
-from rotorlab.aero.greenberg import QuasiSteadyGreenberg
-from rotorlab.aero.inflow import ConstantInflow
 from rotorlab.analyses.stability import PeriodicState
 from rotorlab.analyses.trim import TrimSettings, trim
-from rotorlab.definition import load_rotor, loads_rotor
+from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import FlightCondition, WindTunnelTrim
-from rotorlab.model import AeroSettings, RotorModel
 from rotorlab.operating_point import OperatingPoint
 from rotorlab.solvers.fourier import harmonics
 from rotorlab.structure.beam import StructureSettings
 
-from .test_rigid_flapping import CHORD, CUTOUT, LAMBDA, MASS, RIGID, A, R
+from .test_rigid_flapping import CHORD, CUTOUT, MASS, A, R, rigid_model
 from .uniform_beams import hb_and_shooting
 
 # HART II: MN (minimum noise) and MV (minimum vibration) 3/rev inputs, and two others.
@@ -42,18 +39,7 @@ CASES = [(3, 0.8, 300.0), (3, 0.8, 180.0), (2, 1.0, 45.0), (4, 0.5, 120.0)]
 
 
 def _rigid_model(pitch_rate_downwash):
-    return RotorModel(
-        loads_rotor(RIGID),
-        structure=StructureSettings(n_flap=2, n_lag=1, n_torsion=1),
-        aero=AeroSettings(
-            section=QuasiSteadyGreenberg(
-                noncirculatory=False, pitch_rate_downwash=pitch_rate_downwash
-            ),
-            tip_loss=None,
-            compressibility=None,  # the closed form is incompressible
-        ),
-        inflow=ConstantInflow(LAMBDA),
-    )
+    return rigid_model(pitch_rate_downwash=pitch_rate_downwash)
 
 
 def _closed_form(n, amp, phase, gamma, pitch_rate_downwash):

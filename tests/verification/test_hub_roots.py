@@ -24,19 +24,21 @@ import numpy as np
 import pytest
 from scipy.integrate import quad, solve_ivp
 
-from rotorlab.aero.greenberg import QuasiSteadyGreenberg
 from rotorlab.aero.inflow import ConstantInflow
 from rotorlab.analyses.modes import rotating_modes
-from rotorlab.analyses.stability import PeriodicState, stability
+from rotorlab.analyses.stability import stability
 from rotorlab.analyses.trim import TrimSettings, trim
 from rotorlab.definition import loads_rotor
 from rotorlab.definition.flight import FlightCondition, WindTunnelTrim
-from rotorlab.model import AeroSettings, RotorModel
-from rotorlab.operating_point import OperatingPoint
-from rotorlab.solvers.fourier import FourierBasis
-from rotorlab.solvers.harmonic_balance import HarmonicBalanceResult
 from rotorlab.structure.beam import StructureSettings
-from tests.verification.uniform_beams import LENGTH, MASS, uniform_beam
+from tests.verification.uniform_beams import (
+    LENGTH,
+    MASS,
+    classic_model,
+    rigid_hinged_blade,
+    uniform_beam,
+    zero_state,
+)
 
 RIGID_SETTINGS = StructureSettings(n_flap=2, n_lag=2, n_torsion=1)
 OMEGA = 2.0  # rad/s (the uniform beam of uniform_beams.py)
@@ -127,68 +129,18 @@ R, CHORD, A, OMEGA_AERO, GAMMA = 5.0, 0.1, 6.0, 40.0, 8.0
 MASS_AERO = 1.225 * A * CHORD * R**4 / (GAMMA * R**3 / 3)  # kg/m
 
 
-def _aero_blade(root):
-    if "lag_spring" not in root:  # lag at about 0.5/rev, away from the flap mode
-        root += f", lag_spring = {0.25 * OMEGA_AERO**2 * MASS_AERO * R**3 / 3}"
-    return f"""
-name = "rigid-articulated"
-radial_basis = "m"
-[rotor]
-number_of_blades = 4
-radius = {R}
-rotor_speed = {OMEGA_AERO}
-root = {{ kind = "hinge", {root} }}
-[blade]
-stations = [0.0, {R}]
-mass_per_length = [{MASS_AERO}, {MASS_AERO}]
-flap_stiffness = [1e9, 1e9]
-lag_stiffness = [1e10, 1e10]
-torsional_stiffness = [1e6, 1e6]
-torsional_inertia = [0.01, 0.01]
-chord = [{CHORD}, {CHORD}]
-airfoil = "linear"
-[airfoils.linear]
-kind = "analytic"
-lift_slope = {A}
-cd0 = 0.0
-stall_angle_deg = 30.0
-"""
-
-
 def _zero_state(root, mu=0.0):
     """Build the blade's undeflected periodic state (zero pitch, zero inflow).
 
     At zero lift and zero profile drag the aerodynamic lag damping and the aerodynamic
     flap-lag coupling vanish, so the lag root carries the damper alone; the flap root
-    carries the classic aerodynamic damping gamma/8.
+    carries the classic aerodynamic damping gamma/8 (no tip loss, as the closed forms).
     """
-    model = RotorModel(
-        loads_rotor(_aero_blade(root)),
-        structure=StructureSettings(n_flap=0, n_lag=0, n_torsion=0),
-        aero=AeroSettings(
-            section=QuasiSteadyGreenberg(noncirculatory=False, pitch_rate_downwash=False),
-            tip_loss=None,  # the closed forms have none
-            compressibility=None,
-        ),
-        inflow=ConstantInflow(0.0),
-    )
-    basis = FourierBasis(1, 8)
-    zero = np.zeros((basis.n_coefficients, model.beam.n_dof))
-    hb = HarmonicBalanceResult(
-        zero,
-        np.zeros(0),
-        basis,
-        success=True,
-        message="zero state",
-        nit=0,
-        nfev=0,
-        njev=0,
-        residual_norm=0.0,
-    )
-    op = OperatingPoint(
-        theta0=0.0, theta1c=0.0, theta1s=0.0, lambda_i=0.0, advance_ratio=mu, shaft_tilt=0.0
-    )
-    return PeriodicState(model, op, hb, mu)
+    if "lag_spring" not in root:  # lag at about 0.5/rev, away from the flap mode
+        root += f", lag_spring = {0.25 * OMEGA_AERO**2 * MASS_AERO * R**3 / 3}"
+    blade = rigid_hinged_blade(R, OMEGA_AERO, MASS_AERO, CHORD, A, root=root,
+                               name="rigid-articulated", stiffness=(1e9, 1e10, 1e6))  # fmt: skip
+    return zero_state(classic_model(blade, ConstantInflow(0.0)), mu)
 
 
 def test_lag_damper_damping_ratio_in_hover_stability():

@@ -8,45 +8,21 @@ from scipy.integrate import solve_ivp
 
 from rotorlab.analyses.modes import static_equilibrium
 from rotorlab.analyses.morph import morph
-from rotorlab.definition import load_rotor, loads_rotor
+from rotorlab.definition import load_rotor
 from rotorlab.structure.beam import StructureSettings, build_beam
+
+from .uniform_beams import uniform_beam
 
 L, M_LEN, EI = 10.0, 10.0, 1.0e6
 
 
 def _beam(omega, sma_start, sma_end, force=1.0, offset=500.0):
     """Uniform cantilever (no twist, no offsets) carrying one active SMA tie rod."""
-    text = f"""
-name = "uniform-sma"
-radial_basis = "m"
-[rotor]
-number_of_blades = 2
-radius = {L}
-rotor_speed = {omega}
-root = {{ kind = "cantilever", offset = 0.0 }}
-[blade]
-stations = [0.0, {L}]
-mass_per_length = [{M_LEN}, {M_LEN}]
-flap_stiffness = [{EI}, {EI}]
-lag_stiffness = [{100 * EI}, {100 * EI}]
-torsional_stiffness = [1e6, 1e6]
-torsional_inertia = [0.01, 0.01]
-area_radius_gyration = [0.0, 0.0]
-chord = [0.5, 0.5]
-airfoil = "flat"
-[airfoils.flat]
-kind = "analytic"
-lift_slope = 6.0
-cd0 = 0.01
-[[sma_actuators]]
-name = "rod"
-start = {sma_start}
-end = {sma_end}
-force = {force}
-offset = {offset}
-active = true
-"""
-    return build_beam(loads_rotor(text), StructureSettings(n_flap=12, n_lag=2, n_torsion=1))
+    sma = (f'[[sma_actuators]]\nname = "rod"\nstart = {sma_start}\nend = {sma_end}\n'
+           f"force = {force}\noffset = {offset}\nactive = true")  # fmt: skip
+    rotor = uniform_beam(omega, length=L, mass=M_LEN, ei_flap=EI, ei_lag=100 * EI, gj=1e6,
+                         torsional_inertia=0.01, chord=0.5, blades=2, extra=sma)  # fmt: skip
+    return build_beam(rotor, StructureSettings(n_flap=12, n_lag=2, n_torsion=1))
 
 
 def _tip(beam, q):

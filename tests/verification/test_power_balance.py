@@ -129,26 +129,13 @@ def test_rigid_blade_torque_is_inflow_and_h_force_work(mu):
     revolution.  It needs the radial share of the tilted lift in the root shear: without it
     the H force, and this identity, were 15-20 % off.
     """
-    from rotorlab.aero.greenberg import QuasiSteadyGreenberg
-    from rotorlab.aero.inflow import ConstantInflow
     from rotorlab.analyses.hubloads import mean_hub_loads
-    from rotorlab.definition import loads_rotor
-    from rotorlab.model import AeroSettings, RotorModel
     from rotorlab.operating_point import OperatingPoint
 
-    from .test_rigid_flapping import RIGID, THETA0, THETA1C, THETA1S
+    from .test_rigid_flapping import THETA0, THETA1C, THETA1S, rigid_model
 
     lam = 0.02
-    model = RotorModel(
-        loads_rotor(RIGID),
-        structure=StructureSettings(n_flap=2, n_lag=1, n_torsion=1),
-        aero=AeroSettings(
-            section=QuasiSteadyGreenberg(noncirculatory=False, pitch_rate_downwash=False),
-            tip_loss=None,
-            compressibility=None,
-        ),
-        inflow=ConstantInflow(lam),
-    )
+    model = rigid_model(lam)
     op = OperatingPoint(THETA0, THETA1C, THETA1S, advance_ratio=mu)
     hb = model.periodic_response(op, harmonics=4, tol=1e-9)
     psi = hb.basis.psi

@@ -38,17 +38,14 @@ import numpy as np
 import pytest
 from scipy.optimize import fsolve
 
-from rotorlab.aero.greenberg import QuasiSteadyGreenberg
 from rotorlab.aero.inflow import ConstantInflow
 from rotorlab.analyses.stability import PeriodicState, periodic_matrices, stability
 from rotorlab.analyses.trim import flight_condition, trim
 from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import WindTunnelTrim
-from rotorlab.model import AeroSettings, RotorModel
 from rotorlab.operating_point import OperatingPoint
-from rotorlab.structure.beam import StructureSettings
 
-from .uniform_beams import rigid_hinged_blade
+from .uniform_beams import classic_model, rigid_hinged_blade
 
 CT_SIGMA = 0.02  # low thrust: the natural coning well below the 2.5 deg precone
 
@@ -159,16 +156,7 @@ def _closed_form_lag_root(theta, beta_p):
 @pytest.mark.parametrize("theta_deg", [0.0, 8.0, 12.0])
 def test_rigid_flap_lag_with_precone_matches_its_characteristic_equation(precone, theta_deg):
     theta = math.radians(theta_deg)
-    model = RotorModel(
-        _rigid_blade(math.degrees(precone)),
-        structure=StructureSettings(n_flap=0, n_lag=0, n_torsion=0),
-        aero=AeroSettings(
-            section=QuasiSteadyGreenberg(noncirculatory=False, pitch_rate_downwash=False),
-            tip_loss=None,
-            compressibility=None,
-        ),
-        inflow=ConstantInflow(LAMBDA),
-    )
+    model = classic_model(_rigid_blade(math.degrees(precone)), ConstantInflow(LAMBDA))
     op = OperatingPoint(theta0=theta, theta1c=0.0, theta1s=0.0, lambda_i=0.0,
                         advance_ratio=0.0, shaft_tilt=0.0)  # fmt: skip
     hb = model.periodic_response(op, harmonics=1)

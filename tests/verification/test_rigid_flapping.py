@@ -22,14 +22,14 @@ import math
 
 import pytest
 
-from rotorlab.aero.greenberg import QuasiSteadyGreenberg
 from rotorlab.aero.inflow import ConstantInflow, UniformInflow
 from rotorlab.analyses.hubloads import mean_hub_loads
-from rotorlab.definition import loads_rotor
-from rotorlab.model import AeroSettings, RotorModel
+from rotorlab.model import RotorModel
 from rotorlab.operating_point import OperatingPoint
 from rotorlab.solvers.fourier import harmonics
 from rotorlab.structure.beam import StructureSettings
+
+from .uniform_beams import classic_model, rigid_hinged_blade
 
 R, CHORD, A = 5.0, 0.1, 6.0
 MASS = 1.225 * A * CHORD * R**4 / (8.0 * R**3 / 3)  # kg/m: Lock number 8
@@ -42,31 +42,17 @@ THETA0, THETA_TW, THETA1C, THETA1S = (
     math.radians(-3),
 )
 
-RIGID = f"""
-name = "rigid-articulated"
-radial_basis = "m"
-[rotor]
-number_of_blades = 4
-radius = {R}
-rotor_speed = 40.0
-root = {{ kind = "hinge", offset = 0.0, lag_spring = 1.0e9 }}
-root_cutout = {CUTOUT * R}
-[blade]
-stations = [0.0, {R}]
-mass_per_length = [{MASS}, {MASS}]
-flap_stiffness = [1e11, 1e11]
-lag_stiffness = [1e12, 1e12]
-torsional_stiffness = [1e10, 1e10]
-torsional_inertia = [0.01, 0.01]
-twist_deg = [0.0, {math.degrees(THETA_TW)}]
-chord = [{CHORD}, {CHORD}]
-airfoil = "linear"
-[airfoils.linear]
-kind = "analytic"
-lift_slope = {A}
-cd0 = 0.0
-stall_angle_deg = 30.0
-"""
+RIGID = rigid_hinged_blade(
+    R, 40.0, MASS, CHORD, A, root="offset = 0.0, lag_spring = 1.0e9", name="rigid-articulated",
+    stiffness=(1e11, 1e12, 1e10), rotor_extra=f"root_cutout = {CUTOUT * R}",
+    blade_extra=f"twist_deg = [0.0, {math.degrees(THETA_TW)}]",
+)  # fmt: skip
+
+
+def rigid_model(inflow=LAMBDA, pitch_rate_downwash=False):
+    """Return the rigid blade's model (two flap, one lag, one torsion function) at constant inflow."""
+    return classic_model(RIGID, ConstantInflow(inflow), StructureSettings(n_flap=2, n_lag=1, n_torsion=1),
+                         pitch_rate_downwash)  # fmt: skip
 
 
 def _closed_form(mu, gamma, lam=LAMBDA):
@@ -133,16 +119,7 @@ def test_closed_forms_reduce_to_the_textbook_ones_without_cutout():
 
 @pytest.fixture(scope="module")
 def model():
-    return RotorModel(
-        loads_rotor(RIGID),
-        structure=StructureSettings(n_flap=2, n_lag=1, n_torsion=1),
-        aero=AeroSettings(
-            section=QuasiSteadyGreenberg(noncirculatory=False, pitch_rate_downwash=False),
-            tip_loss=None,
-            compressibility=None,  # the closed forms are incompressible
-        ),
-        inflow=ConstantInflow(LAMBDA),
-    )
+    return rigid_model()
 
 
 @pytest.mark.parametrize("mu", [0.0, 0.1, 0.2, 0.3])

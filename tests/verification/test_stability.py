@@ -12,20 +12,16 @@ import pytest
 from scipy.integrate import quad, solve_ivp
 from scipy.linalg import expm
 
-from rotorlab.aero.greenberg import QuasiSteadyGreenberg
 from rotorlab.aero.inflow import ConstantInflow
 from rotorlab.analyses.stability import (
-    PeriodicState,
     StabilitySettings,
     periodic_matrices,
     stability,
     state_matrices,
 )
 from rotorlab.analyses.trim import TrimSettings, trim
-from rotorlab.definition import load_rotor, loads_rotor
+from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import FlightCondition, WindTunnelTrim
-from rotorlab.model import AeroSettings, RotorModel
-from rotorlab.operating_point import OperatingPoint
 from rotorlab.solvers.floquet import (
     RK4,
     Magnus,
@@ -33,40 +29,26 @@ from rotorlab.solvers.floquet import (
     magnus_transition_matrix,
     transition_matrix,
 )
-from rotorlab.solvers.fourier import FourierBasis
-from rotorlab.solvers.harmonic_balance import HarmonicBalanceResult
 from rotorlab.solvers.time_marching import rk4
 from rotorlab.structure.beam import StructureSettings
+
+from .uniform_beams import classic_model, rigid_hinged_blade, zero_state
 
 R, CHORD, A, OMEGA = 5.0, 0.1, 6.0, 40.0
 GAMMA = 8.0
 MASS = 1.225 * A * CHORD * R**4 / (GAMMA * R**3 / 3)  # kg/m
 
-# Rigid articulated blade: zero offset, no cutout, a soft lag spring (lag at ~0.5/rev so
-# the lag mode stays away from the flap mode), no torsion functions.
-RIGID = f"""
-name = "rigid-flap"
-radial_basis = "m"
-[rotor]
-number_of_blades = 4
-radius = {R}
-rotor_speed = {OMEGA}
-root = {{ kind = "hinge", offset = 0.0, lag_spring = {0.25 * OMEGA**2 * MASS * R**3 / 3} }}
-[blade]
-stations = [0.0, {R}]
-mass_per_length = [{MASS}, {MASS}]
-flap_stiffness = [1e6, 1e6]
-lag_stiffness = [1e7, 1e7]
-torsional_stiffness = [1e6, 1e6]
-torsional_inertia = [0.01, 0.01]
-chord = [{CHORD}, {CHORD}]
-airfoil = "linear"
-[airfoils.linear]
-kind = "analytic"
-lift_slope = {A}
-cd0 = 0.0
-stall_angle_deg = 30.0
-"""
+
+
+def _rigid_blade(cutout=0.0):
+    """Build the rigid articulated blade with the root cutout ``cutout`` (fraction of R).
+
+    Zero offset, a soft lag spring (lag at ~0.5/rev so the lag mode stays away from the
+    flap mode).
+    """
+    return rigid_hinged_blade(R, OMEGA, MASS, CHORD, A, name="rigid-flap",
+                              root=f"offset = 0.0, lag_spring = {0.25 * OMEGA**2 * MASS * R**3 / 3}",
+                              rotor_extra=f"root_cutout = {cutout * R}")  # fmt: skip
 
 
 def _stiff_constant_system():
@@ -122,39 +104,8 @@ def test_magnus_converges_at_its_order_on_a_mathieu_equation(order):
 
 def _rigid_state(mu, cutout=0.0, inflow=None, lambda_i=0.0):
     """Build the rigid blade (classic blade-element aerodynamics) at its undeflected state."""
-    text = RIGID.replace("root = {", f"root_cutout = {cutout * R}\nroot = {{")
-    model = RotorModel(
-        loads_rotor(text),
-        structure=StructureSettings(n_flap=0, n_lag=0, n_torsion=0),
-        aero=AeroSettings(
-            section=QuasiSteadyGreenberg(noncirculatory=False, pitch_rate_downwash=False),
-            tip_loss=None,
-            compressibility=None,  # the closed forms are incompressible
-        ),
-        inflow=ConstantInflow(0.0) if inflow is None else inflow,
-    )
-    basis = FourierBasis(1, 8)
-    zero = np.zeros((basis.n_coefficients, model.beam.n_dof))
-    hb = HarmonicBalanceResult(
-        zero,
-        np.zeros(0),
-        basis,
-        success=True,
-        message="zero state",
-        nit=0,
-        nfev=0,
-        njev=0,
-        residual_norm=0.0,
-    )
-    op = OperatingPoint(
-        theta0=0.0,
-        theta1c=0.0,
-        theta1s=0.0,
-        lambda_i=lambda_i,
-        advance_ratio=mu,
-        shaft_tilt=0.0,
-    )
-    return PeriodicState(model, op, hb, mu)
+    model = classic_model(_rigid_blade(cutout), ConstantInflow(0.0) if inflow is None else inflow)
+    return zero_state(model, mu, lambda_i)
 
 
 def _flap_exponents(res):
