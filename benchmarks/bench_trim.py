@@ -19,7 +19,7 @@ import time
 
 import _record
 import numpy as np
-from tests.reference.shooting import periodic_shooting
+from tests.reference.shooting import blade_periodic_shooting
 
 from rotorlab.analyses.trim import trim
 from rotorlab.definition import load_rotor
@@ -60,15 +60,7 @@ def run(structure=None, steps=256, repeat=1):
         best_hb = min(best_hb, time.perf_counter() - t)
         scale = np.abs(ref.coefficients).max(axis=0) + 1e-4
         t = time.perf_counter()
-        sh = periodic_shooting(
-            lambda tt, q, qd: model.acceleration(tt, q, qd, op),
-            np.zeros(n),
-            np.zeros(n),
-            2 * np.pi / model.omega,
-            steps,
-            tol=1e-9,
-            state_scale=np.concatenate([scale, model.omega * scale]),
-        )
+        sh = blade_periodic_shooting(model, op, steps, scale, tol=1e-9)
         best_tm = min(best_tm, time.perf_counter() - t)
     psi = model.omega * sh.times
     q_ref, _, _ = ref.samples(model.omega, psi)

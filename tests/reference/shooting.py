@@ -97,3 +97,23 @@ def periodic_shooting(
     return ShootingResult(
         y0[:n], y0[n:], np.array(times), np.array(qs), np.array(qds), len(history), norm, history
     )
+
+
+def blade_periodic_shooting(model, op, steps: int, q_scale, tol: float) -> ShootingResult:
+    """Periodic response of a ``RotorModel``'s blade at ``op`` by shooting from rest.
+
+    RK4 with ``steps`` steps a revolution on ``RotorModel.acceleration`` (the residual
+    solved for the accelerations); ``q_scale`` (n,) is the size of each modal coordinate
+    (their rates are scaled by Omega).
+    """
+    n = model.beam.n_dof
+    q_scale = np.asarray(q_scale, float)
+    return periodic_shooting(
+        lambda t, q, qd: model.acceleration(t, q, qd, op),
+        np.zeros(n),
+        np.zeros(n),
+        2 * np.pi / model.omega,
+        steps,
+        tol=tol,
+        state_scale=np.concatenate([q_scale, model.omega * q_scale]),
+    )

@@ -53,15 +53,20 @@ def test_complex_step_jacobians_match_finite_differences(beam):
     _assert_matches_finite_differences(beam, J, q, qd, qdd, **kw)
 
 
-def test_assembled_jacobians_equal_modal_complex_step(beam):
-    # Two independent linearizations of the one residual: nodal complex step assembled
-    # through the shape functions, and complex step on every modal coordinate.
-    q, qd, qdd = _state(beam, seed=5, batch=(6,))
-    kw = {"theta_c": np.linspace(0, 0.2, 6), "theta_c_dot": 0.4, "theta_c_ddot": -3.0}
+def _assert_assembled_equal_modal_complex_step(beam, seed, n):
+    """Check ``beam.jacobians`` at ``n`` random states against complex step on every mode."""
+    q, qd, qdd = _state(beam, seed=seed, batch=(n,))
+    kw = {"theta_c": np.linspace(0, 0.2, n), "theta_c_dot": 0.4, "theta_c_ddot": -3.0}
     fast = beam.jacobians(q, qd, qdd, **kw)
     ref = complex_step_jacobians(beam.residual, q, qd, qdd, **kw)
     for name in ("q", "qd", "qdd"):
         np.testing.assert_allclose(fast[name], ref[name], atol=1e-12 * np.abs(ref[name]).max())
+
+
+def test_assembled_jacobians_equal_modal_complex_step(beam):
+    # Two independent linearizations of the one residual: nodal complex step assembled
+    # through the shape functions, and complex step on every modal coordinate.
+    _assert_assembled_equal_modal_complex_step(beam, seed=5, n=6)
 
 
 def test_hinged_root_springs_enter_the_stiffness():

@@ -11,8 +11,11 @@ from rotorlab.errors import DefinitionError
 from rotorlab.model import RotorModel
 from rotorlab.operating_point import OperatingPoint
 from rotorlab.structure.beam import StructureSettings, build_beam
-from tests.reference.complex_step import complex_step_jacobians
-from tests.unit.test_beam import _assert_matches_finite_differences, _state
+from tests.unit.test_beam import (
+    _assert_assembled_equal_modal_complex_step,
+    _assert_matches_finite_differences,
+    _state,
+)
 
 SMALL = StructureSettings(n_flap=3, n_lag=3, n_torsion=2)
 ELASTOMER = (
@@ -43,12 +46,7 @@ def test_hub_terms_jacobians_match_finite_differences(full):
 
 
 def test_hub_terms_assembled_jacobians_equal_modal_complex_step(full):
-    q, qd, qdd = _state(full, seed=4, batch=(5,))
-    kw = {"theta_c": np.linspace(0, 0.2, 5), "theta_c_dot": 0.4, "theta_c_ddot": -3.0}
-    fast = full.jacobians(q, qd, qdd, **kw)
-    ref = complex_step_jacobians(full.residual, q, qd, qdd, **kw)
-    for name in ("q", "qd", "qdd"):
-        np.testing.assert_allclose(fast[name], ref[name], atol=1e-12 * np.abs(ref[name]).max())
+    _assert_assembled_equal_modal_complex_step(full, seed=4, n=5)
 
 
 def test_delta3_and_pitch_link_keep_the_linearization_conservative():

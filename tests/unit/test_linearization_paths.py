@@ -21,6 +21,7 @@ from rotorlab.aero.greenberg import (
 )
 from rotorlab.structure.linearize import Dual
 from tests.reference.complex_step import complex_step_jacobians
+from tests.unit.test_model_jacobians import random_case
 
 H = 1e-30
 NACA = AnalyticCoefficients(
@@ -106,7 +107,6 @@ def c81_case(table):
     from rotorlab.aero.tiploss import PrandtlTipLoss
     from rotorlab.definition import load_rotor
     from rotorlab.model import AeroSettings, RotorModel
-    from rotorlab.operating_point import OperatingPoint
     from rotorlab.structure.beam import StructureSettings
 
     model = RotorModel(
@@ -115,15 +115,7 @@ def c81_case(table):
         aero=AeroSettings(tip_loss=PrandtlTipLoss()),
     )
     model._airfoils = [(mask, table) for mask, _ in model._airfoils]  # every node on the table
-    rng = np.random.default_rng(5)
-    n, n_psi = model.beam.n_dof, 4
-    psi = np.linspace(0.0, 2 * np.pi, n_psi, endpoint=False)
-    q, qd, qdd = (s * rng.standard_normal((n_psi, n)) for s in (0.02, 0.5, 20.0))
-    op = OperatingPoint(
-        theta0=np.array([0.15]), theta1c=np.array([0.02]), theta1s=np.array([-0.08]),
-        advance_ratio=0.35, shaft_tilt=0.07, lambda_i=0.03,
-    )  # fmt: skip
-    return model, psi, q, qd, qdd, op
+    return random_case(model, seed=5, n_psi=4, theta0=0.15, theta1s=-0.08, advance_ratio=0.35)
 
 
 @pytest.mark.parametrize("which", ["residual", "root_loads", "disk_airloads"])

@@ -11,18 +11,27 @@ from rotorlab.structure.beam import StructureSettings
 from tests.reference.complex_step import complex_step_jacobians
 
 
-@pytest.fixture(scope="module")
-def case():
-    model = RotorModel(load_rotor("bo105-smart"), structure=StructureSettings(3, 3, 2))
-    rng = np.random.default_rng(3)
-    n, n_psi = model.beam.n_dof, 5
+def random_case(model, seed, n_psi, theta0, theta1s, advance_ratio):
+    """Return ``(model, psi, q, qd, qdd, op)``: random modal states at ``n_psi`` azimuths.
+
+    The operating point is a forward-flight one (``theta1c`` 0.02, shaft tilt 0.07 rad,
+    ``lambda_i`` 0.03) with the given collective, ``theta1s`` (rad) and advance ratio.
+    """
+    rng = np.random.default_rng(seed)
+    n = model.beam.n_dof
     psi = np.linspace(0.0, 2 * np.pi, n_psi, endpoint=False)
     q, qd, qdd = (s * rng.standard_normal((n_psi, n)) for s in (0.02, 0.5, 20.0))
     op = OperatingPoint(
-        theta0=np.array([0.12]), theta1c=np.array([0.02]), theta1s=np.array([-0.05]),
-        advance_ratio=0.25, shaft_tilt=0.07, lambda_i=0.03,
+        theta0=np.array([theta0]), theta1c=np.array([0.02]), theta1s=np.array([theta1s]),
+        advance_ratio=advance_ratio, shaft_tilt=0.07, lambda_i=0.03,
     )  # fmt: skip
     return model, psi, q, qd, qdd, op
+
+
+@pytest.fixture(scope="module")
+def case():
+    model = RotorModel(load_rotor("bo105-smart"), structure=StructureSettings(3, 3, 2))
+    return random_case(model, seed=3, n_psi=5, theta0=0.12, theta1s=-0.05, advance_ratio=0.25)
 
 
 def _modal(fun, q, qd, qdd):

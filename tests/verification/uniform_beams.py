@@ -92,20 +92,11 @@ def hb_and_shooting(model, op, harmonics=12, steps=256):
     """
     import numpy as np
 
-    from tests.reference.shooting import periodic_shooting
+    from tests.reference.shooting import blade_periodic_shooting
 
     hb = model.periodic_response(op, harmonics=harmonics, tol=1e-9)
-    n = model.beam.n_dof
     q_scale = np.abs(hb.coefficients).max(axis=0) + 1e-4
-    sh = periodic_shooting(
-        lambda t, q, qd: model.acceleration(t, q, qd, op),
-        np.zeros(n),
-        np.zeros(n),
-        2 * np.pi / model.omega,
-        steps,
-        tol=1e-11,
-        state_scale=np.concatenate([q_scale, model.omega * q_scale]),
-    )
+    sh = blade_periodic_shooting(model, op, steps, q_scale, tol=1e-11)
     q_hb, _, _ = hb.samples(model.omega, model.omega * sh.times)
     return q_hb, sh.q, hb
 

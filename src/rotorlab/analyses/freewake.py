@@ -349,16 +349,9 @@ def free_wake_trim(
         )
         error.passes = history  # the per-pass records, as in FreeWakeTrimResult.history
         raise error
-    return FreeWakeTrimResult(
-        trim=current,
-        linear=linear,
-        wake=solution,
-        history=history,
-        converged=converged,
-        coupling=coupling,
-        linear_time_s=t_linear,
-        wall_time_s=time.perf_counter() - t0,
-    )
+    return FreeWakeTrimResult(trim=current, linear=linear, wake=solution, history=history,
+                              converged=converged, coupling=coupling, linear_time_s=t_linear,
+                              wall_time_s=time.perf_counter() - t0)  # fmt: skip
 
 
 def _previous_table(inflow: TabulatedInflow, previous: TrimResult) -> np.ndarray:

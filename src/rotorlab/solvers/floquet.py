@@ -157,12 +157,19 @@ def magnus_transition_matrix(A, period: float, steps: int, order: int = 6, chunk
 class _FixedStepIntegrator:
     """What the two integrators share: the step rule and the public ``monodromy``.
 
-    A subclass has the fields ``steps`` and ``steps_per_cycle`` and implements
-    ``_transition(A, period, steps)``.
+    A subclass has the fields ``steps`` (at least its ``_MIN_STEPS``) and
+    ``steps_per_cycle`` and implements ``_transition(A, period, steps)``.
     """
 
     steps: int
     steps_per_cycle: float
+    _MIN_STEPS = 1
+
+    def __post_init__(self):
+        if self.steps < self._MIN_STEPS:
+            raise ValueError(
+                f"{type(self).__name__}.steps must be >= {self._MIN_STEPS}, got {self.steps}"
+            )
 
     def step_count(self, fastest_cycles: float = 0.0) -> int:
         """Return the steps per period for a fastest mode of ``fastest_cycles`` cycles per period."""
@@ -200,12 +207,12 @@ class Magnus(_FixedStepIntegrator):
     order: int = 6
     steps: int = 128
     steps_per_cycle: float = 2.0
+    _MIN_STEPS = 4
 
     def __post_init__(self):
         if self.order not in (4, 6):
             raise ValueError(f"Magnus.order must be 4 or 6, got {self.order}")
-        if self.steps < 4:
-            raise ValueError(f"Magnus.steps must be >= 4, got {self.steps}")
+        super().__post_init__()
 
     @property
     def name(self) -> str:
@@ -231,10 +238,7 @@ class RK4(_FixedStepIntegrator):
 
     steps: int = 256
     steps_per_cycle: int = 64
-
-    def __post_init__(self):
-        if self.steps < 16:
-            raise ValueError(f"RK4.steps must be >= 16, got {self.steps}")
+    _MIN_STEPS = 16
 
     @property
     def name(self) -> str:

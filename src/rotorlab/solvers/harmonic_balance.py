@@ -20,7 +20,7 @@ import numpy as np
 from ..errors import ConvergenceError
 from ..threads import single_blas_thread
 from .fourier import FourierBasis
-from .newton import NewtonReport
+from .newton import NewtonReport, converged
 
 _H = 1e-30
 
@@ -267,19 +267,7 @@ def solve_harmonic_balance(
         if progress:
             progress(it, norm)
     if norm <= tol:
-        return HarmonicBalanceResult(
-            X_q,
-            X_p,
-            basis,
-            A,
-            success=True,
-            message="converged",
-            nit=it,
-            nfev=nfev,
-            njev=njev,
-            residual_norm=norm,
-            history=history,
-        )
+        return HarmonicBalanceResult(X_q, X_p, basis, A, **converged(it, nfev, njev, norm, history))
     raise ConvergenceError(
         f"harmonic balance did not converge in {njev} Newton iterations and {it} steps "
         f"(||F|| = {norm:.3e} > {tol:.1e})",

@@ -36,6 +36,12 @@ class NewtonReport:
     history: list = field(default_factory=list)
 
 
+def converged(nit: int, nfev: int, njev: int, residual_norm: float, history: list) -> dict:
+    """Return the :class:`NewtonReport` fields of a converged solve, as keywords."""
+    return dict(success=True, message="converged", nit=nit, nfev=nfev, njev=njev,
+                residual_norm=residual_norm, history=history)  # fmt: skip
+
+
 @dataclass
 class NewtonResult(NewtonReport):
     """Outcome of :func:`newton`: the solution ``x`` and the :class:`NewtonReport` fields.
@@ -93,16 +99,7 @@ def newton(fun, jac, x0, tol=1e-10, max_iter=50, scale=None) -> NewtonResult:
         x, F, norm = x_new, F_new, new_norm
         history.append(norm)
     if norm <= target:
-        return NewtonResult(
-            x,
-            success=True,
-            message="converged",
-            nit=nit,
-            nfev=nfev,
-            njev=njev,
-            residual_norm=norm,
-            history=history,
-        )
+        return NewtonResult(x, **converged(nit, nfev, njev, norm, history))
     raise ConvergenceError(
         f"Newton did not converge in {max_iter} iterations (||F|| = {norm:.3e} > {target:.3e})",
         history,
