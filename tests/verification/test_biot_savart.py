@@ -11,6 +11,23 @@ from rotorlab.aero.freewake.cores import LAMB_OSEEN_ALPHA, LambOseenCore, Scully
 GAMMA = 3.0
 
 
+
+def random_segments(seed, targets, segments, spread=0.2, core_radii=(0.01, 0.1)):
+    """Return random ``targets`` (shape + (3,)), segments ``a -> b``, circulations, core radii.
+
+    ``targets`` and ``segments`` are the leading shapes ((T,) and (S,), or (G, T) and
+    (G, S) for a grouped call); ``b = a + spread N(0, 1)``, ``r_c`` uniform in
+    ``core_radii`` (m).
+    """
+    rng = np.random.default_rng(seed)
+    t = rng.normal(size=(*targets, 3))
+    a = rng.normal(size=(*segments, 3))
+    b = a + spread * rng.normal(size=(*segments, 3))
+    gamma = rng.normal(size=segments)
+    rc = rng.uniform(*core_radii, size=segments)
+    return t, a, b, gamma, rc
+
+
 def test_finite_straight_segment():
     # Katz & Plotkin, Low-Speed Aerodynamics, eq. 2.68 / 2.70: a segment from -a to a on x,
     # target at distance h on its bisector: |v| = Gamma / (4 pi h) * 2 a / sqrt(a^2 + h^2),
@@ -85,12 +102,7 @@ def test_singular_targets_give_zero_not_nan():
 
 @pytest.mark.parametrize("core", [VatistasCore(2), ScullyCore(), VatistasCore(3), LambOseenCore()])
 def test_kernel_equals_numpy_reference(core):
-    rng = np.random.default_rng(11)
-    targets = rng.normal(size=(257, 3))
-    a = rng.normal(size=(311, 3))
-    b = a + 0.2 * rng.normal(size=(311, 3))
-    gamma = rng.normal(size=311)
-    rc = rng.uniform(0.01, 0.1, size=311)
+    targets, a, b, gamma, rc = random_segments(11, (257,), (311,))
     v = induced_velocity(targets, a, b, gamma, rc, core)
     r = induced_velocity_reference(targets, a, b, gamma, rc, core)
     np.testing.assert_allclose(v, r, rtol=0, atol=1e-12 * np.abs(r).max())
@@ -107,12 +119,7 @@ def test_serial_and_parallel_kernels_agree(core):
     # parallel one on two threads sum each target's segments in the same order.
     import numba
 
-    rng = np.random.default_rng(5)
-    targets = rng.normal(size=(403, 3))
-    a = rng.normal(size=(229, 3))
-    b = a + 0.2 * rng.normal(size=(229, 3))
-    gamma = rng.normal(size=229)
-    rc = rng.uniform(0.01, 0.1, size=229)
+    targets, a, b, gamma, rc = random_segments(5, (403,), (229,))
     saved = numba.get_num_threads()
     numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
     try:
@@ -130,13 +137,8 @@ def test_serial_and_parallel_kernels_agree(core):
 @pytest.mark.parametrize("core", [VatistasCore(2), LambOseenCore()])
 def test_grouped_call_is_each_group_alone(core):
     """A grouped call: group g's targets see only group g's segments (numpy reference)."""
-    rng = np.random.default_rng(3)
     G, T, S = 5, 17, 41
-    targets = rng.normal(size=(G, T, 3))
-    a = rng.normal(size=(G, S, 3))
-    b = a + 0.2 * rng.normal(size=(G, S, 3))
-    gamma = rng.normal(size=(G, S))
-    rc = rng.uniform(0.01, 0.1, size=(G, S))
+    targets, a, b, gamma, rc = random_segments(3, (G, T), (G, S))
     v = induced_velocity(targets, a, b, gamma, rc, core)
     assert v.shape == (G, T, 3)
     for g in range(G):

@@ -13,6 +13,7 @@ import os
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -38,7 +39,10 @@ on = np.stack([a[0], b[0], 0.5 * (a[0] + b[0]), a[0] + 3 * (b[0] - a[0])])
 
 
 def _simulated(script: str) -> str:
-    env = dict(os.environ, NUMBA_ENABLE_CUDASIM="1")
+    # the repository root on the path: a script may import the tests' own helpers
+    root = str(Path(__file__).resolve().parents[2])
+    path = os.pathsep.join(p for p in (root, os.environ.get("PYTHONPATH")) if p)
+    env = dict(os.environ, NUMBA_ENABLE_CUDASIM="1", PYTHONPATH=path)
     out = subprocess.run(
         [sys.executable, "-c", textwrap.dedent(script)],
         env=env, capture_output=True, text=True, timeout=600,
@@ -78,13 +82,9 @@ def test_grouped_gpu_call_equals_reference_on_the_cuda_simulator():
 import numpy as np
 from rotorlab.aero.freewake.biot_savart import induced_velocity_reference
 from rotorlab.aero.freewake.gpu import induced_velocity_gpu
-rng = np.random.default_rng(2)
+from tests.verification.test_biot_savart import random_segments
 G, T, S = 3, 150, 300
-t = rng.normal(size=(G, T, 3))
-a = rng.normal(size=(G, S, 3))
-b = a + 0.1 * rng.normal(size=(G, S, 3))
-g = rng.normal(size=(G, S))
-rc = rng.uniform(0.01, 0.05, size=(G, S))
+t, a, b, g, rc = random_segments(2, (G, T), (G, S), spread=0.1, core_radii=(0.01, 0.05))
 v = induced_velocity_gpu(t, a, b, g, rc)
 assert v.shape == (G, T, 3)
 for k in range(G):

@@ -15,16 +15,17 @@ from .uniform_beams import hb_and_shooting
 SEED_TARGET = WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0)
 
 
+def _baseline_trim(advance_ratio, shaft_tilt_deg, structure):
+    """Trim bo105-baseline to the seed's wind-tunnel target with six harmonics."""
+    flight = FlightCondition(advance_ratio=advance_ratio, shaft_tilt_deg=shaft_tilt_deg)
+    return trim(load_rotor("bo105-baseline"), flight, SEED_TARGET, structure=structure,
+                settings=TrimSettings(harmonics=6))  # fmt: skip
+
+
 def test_harmonic_balance_equals_time_marching_on_the_elastic_bo105():
     # Independent method: the same residual marched in time (RK4, 256 steps/rev) with the
     # periodic state found by shooting, started from rest; the periodic solutions agree.
-    tr = trim(
-        load_rotor("bo105-baseline"),
-        FlightCondition(advance_ratio=0.15, shaft_tilt_deg=2.0),
-        SEED_TARGET,
-        structure=StructureSettings(3, 3, 2),
-        settings=TrimSettings(harmonics=6),
-    )
+    tr = _baseline_trim(0.15, 2.0, StructureSettings(3, 3, 2))
     q_hb, q_sh, _ = hb_and_shooting(tr.model, tr.operating_point())
     assert np.abs(q_hb - q_sh).max() / np.abs(q_hb).max() < 1e-6
 
@@ -105,13 +106,7 @@ def test_trimmed_hub_loads_equal_the_blade_by_blade_sum():
     # psi + 2 pi m / 4 from the periodic response, rotated into the hub frame by the
     # convention's axes (written out here), and summed in the time domain; compared with
     # the Fourier route of the trim (hub_loads_from_root).  Then only 4/rev survives.
-    tr = trim(
-        load_rotor("bo105-baseline"),
-        FlightCondition(advance_ratio=0.25, shaft_tilt_deg=4.0),
-        SEED_TARGET,
-        structure=StructureSettings(4, 4, 3),
-        settings=TrimSettings(harmonics=6),
-    )
+    tr = _baseline_trim(0.25, 4.0, StructureSettings(4, 4, 3))
     model, op = tr.model, tr.operating_point()
     psi = tr.hub.psi
     r0 = model.beam.root

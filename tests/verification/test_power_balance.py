@@ -34,10 +34,7 @@ WEIGHT = 25000.0
 def power_parts(tr, n_psi=48):
     """``(P_shaft, P_i, P_0)`` in W from a trim, the last two from the section loads."""
     model = tr.model
-    psi = 2 * np.pi * np.arange(n_psi) / n_psi
-    q, qd, qdd = tr.hb.samples(model.omega, psi)
-    op = tr.operating_point()
-    z, (fy, fz, _) = model.blade_airloads(q, qd, qdd, psi, op)
+    psi, op, z, (fy, fz, _) = tr.blade_airloads(n_psi)
     ut, up, _, _ = model.section_velocities(z, psi, op)
     lam_i, _ = model.induced_inflow(psi, op)
     w = model.aero_weight

@@ -56,10 +56,7 @@ def section_airloads(trim, x: float, n_psi: int = 360) -> dict:
             f"x = {x} is outside the aerodynamic span of rotor {model.rotor.name!r}: "
             f"allowed {xs[0]:.3f} to {xs[-1]:.3f} (r/R of the first and last airload node)"
         )
-    psi = 2 * np.pi * np.arange(n_psi) / n_psi
-    op = trim.operating_point()
-    q, qd, qdd = trim.hb.samples(model.omega, psi)
-    z, (fy, fz, m) = model.blade_airloads(q, qd, qdd, psi, op)
+    psi, op, z, (fy, fz, m) = trim.blade_airloads(n_psi)
     theta = model.beam.total_pitch(z, model.pitch(psi, op))[0]
     theta = np.broadcast_to(theta, fz.shape)
     normal = fz * np.cos(theta) - fy * np.sin(theta)

@@ -407,11 +407,7 @@ def induced_power_factor(result: TrimResult, inflow=None) -> float:
     re-trimming with it.
     """
     model: RotorModel = result.model
-    n = 36
-    psi = 2 * np.pi * np.arange(n) / n
-    q, qd, qdd = result.hb.samples(model.omega, psi)
-    op = result.operating_point()
-    _, (_, fz, _) = model.blade_airloads(q, qd, qdd, psi, op)
+    psi, op, _, (_, fz, _) = result.blade_airloads(36)
     if inflow is not None:
         model = copy.copy(model)
         model.inflow = inflow

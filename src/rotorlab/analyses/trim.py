@@ -138,6 +138,19 @@ class TrimResult:
             higher_harmonic_pitch=self.flight.hhc,
         )
 
+    def blade_airloads(self, n_psi: int):
+        """Return one blade's section loads at ``n_psi`` azimuths of the trimmed state.
+
+        ``(psi, op, z, (F_y, F_z, M))``: the azimuths ``psi_k = 2 pi k / n_psi`` (rad), the
+        operating point, the nodal kinematics and the loads per unit span
+        (:meth:`RotorModel.blade_airloads`).
+        """
+        model = self.model
+        psi = 2 * np.pi * np.arange(n_psi) / n_psi
+        q, qd, qdd = self.hb.samples(model.omega, psi)
+        op = self.operating_point()
+        return psi, op, *model.blade_airloads(q, qd, qdd, psi, op)
+
     def tip_deflections(self, n_points: int = 73) -> dict:
         """Tip lag ``v`` and flap ``w`` (m) and elastic twist ``phi`` (deg) over azimuth."""
         psi = np.linspace(0, 2 * np.pi, n_points)

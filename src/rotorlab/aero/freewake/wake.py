@@ -282,10 +282,7 @@ def sample_blade(trim_result, n: int, settings: FreeWakeSettings) -> BladeSample
     tr = trim_result
     model = tr.model
     beam = model.beam
-    psi = 2 * np.pi * np.arange(n) / n
-    q, qd, qdd = tr.hb.samples(model.omega, psi)
-    op = tr.operating_point()
-    z, (fy, fz, _) = model.blade_airloads(q, qd, qdd, psi, op)
+    psi, op, z, (fy, fz, _) = tr.blade_airloads(n)
     ut, up, _, _ = model.section_velocities(z, psi, op)
     u2 = ut * ut + up * up
     gamma = (fz * ut - fy * up) / (model.rho * u2)  # (n, nodes)
