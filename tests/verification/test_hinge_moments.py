@@ -41,13 +41,11 @@ def _articulated(precone_deg, cg_offset=0.005):
     return loads_rotor(text)
 
 
-@pytest.mark.parametrize(
-    ("precone_deg", "cg_offset", "mu", "tilt"),
-    [(0.0, 0.005, 0.25, 4.0), (2.5, 0.005, 0.25, 4.0), (5.0, 0.02, 0.35, 6.0)],
-)
-def test_summed_hinge_moments_equal_the_spring_moments(precone_deg, cg_offset, mu, tilt):
-    rotor = _articulated(precone_deg, cg_offset)
-    assert rotor.blade.cg_offset[-1] == cg_offset
+def _trimmed(rotor, mu, tilt):
+    """Trim ``rotor`` to 20 kN, zero hub moments; return it and its samples on the grid.
+
+    ``(trim, psi, q, qd, qdd)``: the harmonic-balance grid and the modal states there.
+    """
     tr = trim(
         rotor,
         FlightCondition(advance_ratio=mu, shaft_tilt_deg=tilt),
@@ -55,9 +53,26 @@ def test_summed_hinge_moments_equal_the_spring_moments(precone_deg, cg_offset, m
         structure=StructureSettings(n_flap=4, n_lag=4, n_torsion=3),
         settings=TrimSettings(harmonics=6),
     )
+    return (tr, tr.hb.basis.psi, *tr.hb.samples(tr.model.omega))
+
+
+def _assert_harmonics_agree(summed, hinge, h):
+    """Check the summed moment equals the hinge's, harmonic by harmonic (1 % of its size)."""
+    hs, hk = harmonics(summed, h), harmonics(hinge, h)
+    scale = np.abs(hk).max()
+    assert scale > 50.0  # N m
+    assert np.abs(hs - hk).max() < 0.01 * scale, (hs[:5], hk[:5])
+
+
+@pytest.mark.parametrize(
+    ("precone_deg", "cg_offset", "mu", "tilt"),
+    [(0.0, 0.005, 0.25, 4.0), (2.5, 0.005, 0.25, 4.0), (5.0, 0.02, 0.35, 6.0)],
+)
+def test_summed_hinge_moments_equal_the_spring_moments(precone_deg, cg_offset, mu, tilt):
+    rotor = _articulated(precone_deg, cg_offset)
+    assert rotor.blade.cg_offset[-1] == cg_offset
+    tr, psi, q, qd, qdd = _trimmed(rotor, mu, tilt)
     model = tr.model
-    psi = tr.hb.basis.psi
-    q, qd, qdd = tr.hb.samples(model.omega)
     root = model.root_loads(q, qd, qdd, psi, tr.operating_point())
     b = model.beam.basis
     sl = model.beam.slices
@@ -68,10 +83,7 @@ def test_summed_hinge_moments_equal_the_spring_moments(precone_deg, cg_offset, m
     m_lag = np.cos(beta) * root[:, 5] - np.sin(beta) * root[:, 3]
     h = tr.settings.harmonics
     for summed, spring in ((m_flap, -FLAP_SPRING * slope_flap), (m_lag, LAG_SPRING * slope_lag)):
-        hs, hk = harmonics(summed, h), harmonics(spring, h)
-        scale = np.abs(hk).max()
-        assert scale > 50.0  # N m: the springs carry real moments here
-        assert np.abs(hs - hk).max() < 0.01 * scale, (hs[:5], hk[:5])
+        _assert_harmonics_agree(summed, spring, h)  # the springs carry real moments here
 
 
 LAG_DAMPER = 3.0e3  # N m s/rad
@@ -89,16 +101,8 @@ def test_separate_hinges_with_a_lag_damper_pass_spring_and_damper_moments():
         f" lag_spring = {LAG_SPRING}, lag_damper = {LAG_DAMPER} }}\n"
     )
     rotor = loads_rotor(text)
-    tr = trim(
-        rotor,
-        FlightCondition(advance_ratio=0.25, shaft_tilt_deg=4.0),
-        WindTunnelTrim(thrust=20000.0, roll_moment=0.0, pitch_moment=0.0),
-        structure=StructureSettings(n_flap=4, n_lag=4, n_torsion=3),
-        settings=TrimSettings(harmonics=6),
-    )
+    tr, psi, q, qd, qdd = _trimmed(rotor, 0.25, 4.0)
     model = tr.model
-    psi = tr.hb.basis.psi
-    q, qd, qdd = tr.hb.samples(model.omega)
     op = tr.operating_point()
     b, sl = model.beam.basis, model.beam.slices
     e_flap, e_lag = rotor.root_offset_m, rotor.lag_hinge_offset_m
@@ -121,9 +125,6 @@ def test_separate_hinges_with_a_lag_damper_pass_spring_and_damper_moments():
         (m_lag, LAG_SPRING * slope_lag + damper),
     )
     for summed, hinge in cases:
-        hs, hk = harmonics(summed, h), harmonics(hinge, h)
-        scale = np.abs(hk).max()
-        assert scale > 50.0  # N m
-        assert np.abs(hs - hk).max() < 0.01 * scale, (hs[:5], hk[:5])
+        _assert_harmonics_agree(summed, hinge, h)
     # The damper carries a real share of the lag moment (so dropping it would show).
     assert np.abs(harmonics(damper, h)).max() > 0.1 * np.abs(harmonics(m_lag, h)).max()
