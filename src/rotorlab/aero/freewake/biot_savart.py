@@ -212,8 +212,6 @@ def induced_velocity(targets, start, end, gamma, core_radius, core=None, paralle
     targets, start, end, gamma, core_radius, shape = _flat_groups(
         targets, start, end, gamma, core_radius
     )
-    if np.any(core_radius <= 0):
-        raise ValueError("core_radius must be > 0 for every segment")
     n_t, per_group = targets.shape[0], shape[-2]
     groups = n_t // per_group if per_group else 1
     if parallel is None:
@@ -223,15 +221,23 @@ def induced_velocity(targets, start, end, gamma, core_radius, core=None, paralle
         )
     out = np.zeros((n_t, 3))
     if n_t and start.shape[0]:
-        cols = [np.ascontiguousarray(a[:, k]) for a in (targets, start, end) for k in range(3)]
+        cols = _coordinates(targets, start, end)
         _kernel_for(_core_code(core), bool(parallel))(
             *cols, gamma, core_radius * core_radius, per_group, out
         )
     return out.reshape(shape)
 
 
+def _coordinates(targets, start, end) -> list:
+    """Return the kernels' inputs: the nine coordinate columns, each contiguous (x, y, z of each)."""
+    return [np.ascontiguousarray(a[:, k]) for a in (targets, start, end) for k in range(3)]
+
+
 def _flat_groups(targets, start, end, gamma, core_radius):
-    """Check and flatten a plain or grouped call: flat float arrays and the output shape."""
+    """Check and flatten a plain or grouped call: flat float arrays and the output shape.
+
+    Raises ``ValueError`` for mismatched shapes or a core radius that is not positive.
+    """
     targets = np.asarray(targets, dtype=np.float64)
     start = np.asarray(start, dtype=np.float64)
     end = np.asarray(end, dtype=np.float64)
@@ -253,6 +259,8 @@ def _flat_groups(targets, start, end, gamma, core_radius):
             "(S,), or grouped targets (G, T, 3) with (G, S, 3) and (G, S); got "
             f"{targets.shape}, {start.shape}, {end.shape}, {gamma.shape}, {core_radius.shape}"
         )
+    if np.any(core_radius <= 0):
+        raise ValueError("core_radius must be > 0 for every segment")
     if grouped:
         flat = [a.reshape(-1, *a.shape[2:]) for a in (targets, start, end, gamma, core_radius)]
     else:

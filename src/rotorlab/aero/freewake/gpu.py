@@ -21,7 +21,7 @@ import math
 import numba
 import numpy as np
 
-from .biot_savart import _core_code, _flat_groups, segment_velocity
+from .biot_savart import _coordinates, _core_code, _flat_groups, segment_velocity
 
 try:  # the CUDA target is optional; the kernel refers to this module-level name
     from numba import cuda
@@ -124,8 +124,6 @@ def induced_velocity_gpu(targets, start, end, gamma, core_radius, core=None):
     targets, start, end, gamma, core_radius, shape = _flat_groups(
         targets, start, end, gamma, core_radius
     )
-    if np.any(core_radius <= 0):
-        raise ValueError("core_radius must be > 0 for every segment")
     n_t, per_group = targets.shape[0], shape[-2]
     out = np.zeros((n_t, 3))
     if n_t == 0 or start.shape[0] == 0:
@@ -133,7 +131,7 @@ def induced_velocity_gpu(targets, start, end, gamma, core_radius, core=None):
     code = _core_code(core)
     if code not in _KERNELS:
         _KERNELS[code] = _make_kernel(code)
-    cols = [np.ascontiguousarray(a[:, k]) for a in (targets, start, end) for k in range(3)]
+    cols = _coordinates(targets, start, end)
     args = [cuda.to_device(c) for c in (*cols, gamma, core_radius * core_radius)]
     d_out = cuda.to_device(out)
     blocks = ((per_group + TILE - 1) // TILE, n_t // per_group)
