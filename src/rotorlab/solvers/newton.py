@@ -44,9 +44,14 @@ def converged(nit: int, nfev: int, njev: int, residual_norm: float, history: lis
 
 @dataclass
 class NewtonResult(NewtonReport):
-    """Outcome of :func:`newton`: the solution ``x`` and the :class:`NewtonReport` fields.
+    """Outcome of :func:`newton`, with the :class:`NewtonReport` fields (keywords).
 
-    ``residual_norm`` and ``history`` are ``||F||_2``.
+    ``residual_norm`` and ``history`` are ``||F(x)||_2``.
+
+    Attributes
+    ----------
+    x : array
+        Solution.
     """
 
     x: np.ndarray
