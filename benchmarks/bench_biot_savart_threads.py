@@ -25,7 +25,6 @@ from rotorlab.aero.freewake.biot_savart import PARALLEL_MIN_INTERACTIONS, induce
 SIZES = (32, 64, 128, 256, 362, 512, 724, 1024, 1448, 2048, 2896, 4096)
 
 
-
 def run(sizes=SIZES, repeat=5, min_s=0.02, threads=None) -> dict:
     """Best time per call (s) of each kernel by size, their ratio and the crossover."""
     threads = threads or numba.config.NUMBA_NUM_THREADS

@@ -98,7 +98,9 @@ def run(structure=None, steps=1024, repeat=5):
     m_rk4 = _record.best(lambda: RK4().monodromy(A, T, fastest), max(1, repeat // 2))[0]
     m_mag = _record.best(lambda: Magnus().monodromy(A, T, fastest), repeat)[0]
     variants = {
-        f"magnus{o}_{n}": _record.best(lambda o=o, n=n: Magnus(o, n).monodromy(A, T, fastest), repeat)[0]
+        f"magnus{o}_{n}": _record.best(
+            lambda o=o, n=n: Magnus(o, n).monodromy(A, T, fastest), repeat
+        )[0]
         for o, n in ((4, 128), (4, 256), (6, 256))
     }
 

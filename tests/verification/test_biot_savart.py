@@ -11,7 +11,6 @@ from rotorlab.aero.freewake.cores import LAMB_OSEEN_ALPHA, LambOseenCore, Scully
 GAMMA = 3.0
 
 
-
 def random_segments(seed, targets, segments, spread=0.2, core_radii=(0.01, 0.1)):
     """Return random ``targets`` (shape + (3,)), segments ``a -> b``, circulations, core radii.
 
