@@ -349,16 +349,9 @@ def free_wake_trim(
         )
         error.passes = history  # the per-pass records, as in FreeWakeTrimResult.history
         raise error
-    return FreeWakeTrimResult(
-        trim=current,
-        linear=linear,
-        wake=solution,
-        history=history,
-        converged=converged,
-        wall_time_s=time.perf_counter() - t0,
-        coupling=coupling,
-        linear_time_s=t_linear,
-    )
+    return FreeWakeTrimResult(trim=current, linear=linear, wake=solution, history=history,
+                              converged=converged, coupling=coupling, linear_time_s=t_linear,
+                              wall_time_s=time.perf_counter() - t0)  # fmt: skip
 
 
 def _previous_table(inflow: TabulatedInflow, previous: TrimResult) -> np.ndarray:
@@ -414,11 +407,7 @@ def induced_power_factor(result: TrimResult, inflow=None) -> float:
     re-trimming with it.
     """
     model: RotorModel = result.model
-    n = 36
-    psi = 2 * np.pi * np.arange(n) / n
-    q, qd, qdd = result.hb.samples(model.omega, psi)
-    op = result.operating_point()
-    _, (_, fz, _) = model.blade_airloads(q, qd, qdd, psi, op)
+    psi, op, _, (_, fz, _) = result.blade_airloads(36)
     if inflow is not None:
         model = copy.copy(model)
         model.inflow = inflow
