@@ -6,21 +6,25 @@ three-quarter-chord downwash ``w`` the circulatory lift grows as Wagner's functi
 ``phi(s)`` of the distance travelled in semichords, ``s = int U dt / b`` (Wagner, ZAMM 5,
 1925), ``phi(0) = 1/2``, ``phi(inf) = 1``.  With the two-exponential approximation
 
-    phi(s) = 1 - A_1 exp(-b_1 s) - A_2 exp(-b_2 s)
+    phi(s) = 1 - sum_i A_i exp(-b_i s),   sum_i A_i = 1/2
 
-(R. T. Jones, NACA Report 681, 1940: ``A = 0.165, 0.335``, ``b = 0.0455, 0.3``) Duhamel's
-integral becomes two lag states per section (Leishman, *Principles of Helicopter
+Duhamel's integral becomes one lag state per term and section (Leishman, *Principles of Helicopter
 Aerodynamics*, 2nd ed., sec. 8.14; Leishman & Beddoes, J. AHS 34(3), 1989, use the same
 form with compressible coefficients):
 
-    dy_i/dt = (U / b) (w - b_i y_i),      i = 1, 2
-    w_e = (1 - A_1 - A_2) w + A_1 b_1 y_1 + A_2 b_2 y_2
+    dy_i/dt = (U / b) (w - b_i y_i)
+    w_e = (1 - sum A_i) w + sum A_i b_i y_i
 
 and the circulatory lift per unit span is ``L_c = 2 pi rho U b w_e`` (``a = 2 pi``), acting
 at the quarter chord.  The non-circulatory (apparent-mass) lift and moment are
 Theodorsen's, as in ``greenberg.py``.  In the frequency domain (``U`` constant, reduced
 frequency ``k = omega b / U``) the states give ``w_e / w = 1 - sum A_i i k / (i k + b_i)``,
-the approximation of Theodorsen's ``C(k)`` that these two states carry.
+the approximation of Theodorsen's ``C(k)`` that these states carry.  Two sets of
+coefficients: R. T. Jones's two terms (NACA Report 681, 1940: ``A = 0.165, 0.335``,
+``b = 0.0455, 0.3``; ``WagnerIndicial.jones()``), whose phase is up to 1.3 deg off
+Theodorsen's at ``k = 0.35-0.45``, and the default, three terms fitted to ``C(k)`` by
+least squares over ``k = 0.005 - 2`` with ``phi(0) = 1/2`` kept (:func:`fit_states`,
+which reproduces its numbers).
 
 Symbols (SI): ``b`` semichord (m), ``U`` free stream (m/s), ``w`` normal velocity at
 three-quarter chord (m/s, positive for a positive angle of attack), ``a_h`` elastic-axis
@@ -36,17 +40,22 @@ import numpy as np
 
 @dataclass(frozen=True)
 class WagnerIndicial:
-    """Two-state indicial model of the circulatory lift (a section-model choice object).
+    """Indicial model of the circulatory lift, one lag state per term (a choice object).
 
     Attributes
     ----------
     A, b : tuple of float
         Amplitudes and exponents (per semichord travelled) of ``phi(s) = 1 - sum A_i
-        exp(-b_i s)``; the default is R. T. Jones's approximation of Wagner's function.
+        exp(-b_i s)``; the default is :func:`fit_states`'s three-term fit of C(k).
     """
 
-    A: tuple[float, float] = (0.165, 0.335)
-    b: tuple[float, float] = (0.0455, 0.3)
+    A: tuple[float, ...] = (0.0683, 0.2779, 0.1538)
+    b: tuple[float, ...] = (0.0218, 0.1387, 0.5186)
+
+    @classmethod
+    def jones(cls) -> WagnerIndicial:
+        """R. T. Jones's approximation of Wagner's function (NACA Report 681, 1940)."""
+        return cls(A=(0.165, 0.335), b=(0.0455, 0.3))
 
     def __post_init__(self):
         if len(self.A) != len(self.b) or not all(a > 0 for a in self.A):
@@ -68,7 +77,7 @@ class WagnerIndicial:
         return 1.0 - sum(a * 1j * k / (1j * k + e) for a, e in zip(self.A, self.b, strict=True))
 
     def state_rates(self, y, w, u, semichord):
-        """``dy/dt`` of the lag states ``y`` (m/s s, shape ``(n, ...)``), 1/s times m/s."""
+        """``dy/dt`` of the lag states ``y`` (m/s, shape ``(n, ...)``), m/s^2."""
         rate = u / semichord
         return np.stack([rate * (w - e * yi) for e, yi in zip(self.b, y, strict=True)])
 
@@ -100,11 +109,46 @@ def pitch_plunge_lift(k, a_h=-0.5, model: WagnerIndicial | None = None, pitch=1.
         L / (pi rho U^2 b) = 2 C (alpha + i k h/b + i k (1/2 - a_h) alpha)
                              + (-k^2 h/b + i k alpha + k^2 a_h alpha)
 
-    (Theodorsen, NACA Report 496, eq. for ``P``); ``C`` is Theodorsen's function, or the
-    indicial model's ``w_e / w`` when ``model`` is given.
+    (Theodorsen, NACA Report 496, in the form of Bisplinghoff, Ashley & Halfman,
+    *Aeroelasticity*, sec. 5-6, with the lift up: Theodorsen's ``P`` is positive down);
+    ``C`` is Theodorsen's function, or the indicial model's ``w_e / w`` when ``model``
+    is given.
     """
     c = theodorsen(k) if model is None else model.lift_deficiency(k)
     circulatory = 2 * c * (pitch + 1j * k * plunge + 1j * k * (0.5 - a_h) * pitch)
     apparent_mass = -(k**2) * plunge + 1j * k * pitch + k**2 * a_h * pitch
     return circulatory + apparent_mass
 
+
+
+def fit_states(n_states: int = 3, k_min: float = 0.005, k_max: float = 2.0, n: int = 300):
+    """Least-squares fit of Theodorsen's ``C(k)`` by ``n_states`` terms, ``phi(0) = 1/2``.
+
+    Minimizes the relative complex error ``(C_fit - C) / |C|`` at ``n`` reduced
+    frequencies log-spaced over ``[k_min, k_max]``, the last amplitude ``1/2 - sum`` of
+    the others; started from amplitudes ``1 / (2 n_states)`` and exponents log-spaced
+    over ``[0.02, 0.5]``.  Its three-term result, rounded to 4 digits, is
+    ``WagnerIndicial()``'s.  Returns a :class:`WagnerIndicial`.
+    """
+    from scipy.optimize import least_squares
+
+    k = np.logspace(np.log10(k_min), np.log10(k_max), n)
+    exact = theodorsen(k)
+    m = n_states
+
+    def model(p):
+        amps = (*p[: m - 1], 0.5 - float(np.sum(p[: m - 1])))
+        return WagnerIndicial(A=tuple(float(a) for a in amps), b=tuple(float(e) for e in p[m - 1:]))
+
+    def residual(p):
+        try:
+            fit = model(p).lift_deficiency(k)
+        except ValueError:  # an amplitude left (0, 1/2): far from the fit
+            return np.full(2 * k.size, 1e3)
+        r = (fit - exact) / np.abs(exact)
+        return np.concatenate([r.real, r.imag])
+
+    start = [0.5 / m] * (m - 1) + list(np.logspace(np.log10(0.02), np.log10(0.5), m))
+    low = [1e-3] * (m - 1) + [1e-4] * m
+    high = [0.49] * (m - 1) + [5.0] * m
+    return model(least_squares(residual, start, bounds=(low, high)).x)
