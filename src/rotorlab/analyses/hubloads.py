@@ -29,15 +29,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..definition.base import min_harmonics_for_nbrev
 from ..solvers.fourier import harmonics
 
 LOAD_NAMES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 LOAD_UNITS = ("N", "N", "N", "N m", "N m", "N m")
-
-
-def min_harmonics_for_nbrev(n_blades: int) -> int:
-    """Return the fewest blade-response harmonics that carry the N/rev hub loads, ``N_b + 1``."""
-    return int(n_blades) + 1
 
 
 def nbrev_unavailable(harmonics: int, n_blades: int) -> str | None:

@@ -47,3 +47,12 @@ class DefinitionModel(BaseModel):
         allow_inf_nan=False,
         validate_default=True,
     )
+
+
+def min_harmonics_for_nbrev(n_blades: int) -> int:
+    """Return the fewest blade-response harmonics that carry the N/rev hub loads, ``N_b + 1``.
+
+    Why ``N_b + 1``: ``rotorlab.analyses.hubloads``'s module docstring.  Here, with the
+    definitions, because study and sweep files are checked against it when they are read.
+    """
+    return int(n_blades) + 1

@@ -186,10 +186,10 @@ def harmonics_problems(harmonics, rotors, field, source) -> list[Problem]:
     """Check that ``harmonics`` carry the N/rev hub loads of every rotor (blades + 1).
 
     Fewer harmonics give N/rev hub loads that are exactly zero or wrong
-    (:func:`rotorlab.analyses.hubloads.min_harmonics_for_nbrev`), and a zero would pass a
+    (:func:`rotorlab.definition.base.min_harmonics_for_nbrev`), and a zero would pass a
     load limit.  ``rotors`` are ``(label, blade count)`` pairs of the loaded rotors.
     """
-    from ..analyses.hubloads import min_harmonics_for_nbrev
+    from .base import min_harmonics_for_nbrev
 
     problems = []
     for label, n_blades in rotors:

@@ -238,7 +238,7 @@ def _parameter_problems(sweep: SweepDefinition, loaded: dict, source: str) -> li
     Without this a path to a missing field failed in every case, each stored as failed,
     and the command still ended with exit 0.  A ``region`` must lie on the blade.
     """
-    from ..analyses.sweep import apply_parameters, expand_tied, parameter_specs
+    from .parameters import apply_parameters, expand_tied, parameter_specs
 
     specs = parameter_specs(sweep)
     rotors = {k: r.model_dump(mode="python", exclude_none=True) for k, r in loaded.items()}
