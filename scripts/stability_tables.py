@@ -12,11 +12,15 @@ Prints, as Markdown:
    (shaft tilt 0 / 2 / 4 deg, same target), with the fixed-frame frequencies of its
    entries and the inflow roots;
 3. the advance-ratio trend (Floquet, mu = 0 / 0.15 / 0.25 / 0.3 at 0 / 2 / 4 / 5 deg) and
-   the high, undamped in-plane modes.
+   the high, undamped in-plane modes;
+4. with ``--free-wake`` only: the seed cases trimmed with the free wake (default wake and
+   coupling), the inflow perturbation frozen or Pitt-Peters' (linearized about the free
+   wake's mean inflow), beside the linear-inflow trims: the least-damped Floquet mode
+   (frozen) and lag 1 / flap 1 per multiblade coordinate.
 
 The run time goes to stderr.  Usage::
 
-    python3 scripts/stability_tables.py
+    python3 scripts/stability_tables.py [--free-wake]
 """
 
 from __future__ import annotations
@@ -52,6 +56,15 @@ def trimmed(name, mu, tilt):
     """Trim ``name`` at advance ratio ``mu`` and shaft tilt ``tilt`` (deg), default settings."""
     flight = FlightCondition(advance_ratio=mu, shaft_tilt_deg=tilt)
     return trim(load_rotor(name), flight, TARGET)
+
+
+@functools.cache
+def free_wake_trimmed(name, mu, tilt):
+    """Trim ``name`` coupled with the free wake (default wake and coupling settings)."""
+    from rotorlab.analyses.freewake import free_wake_trim
+
+    flight = FlightCondition(advance_ratio=mu, shaft_tilt_deg=tilt)
+    return free_wake_trim(load_rotor(name), flight, TARGET).trim
 
 
 @functools.cache
@@ -173,8 +186,32 @@ def trend_table():
                   f"{unstable} |", flush=True)  # fmt: skip
 
 
+def free_wake_table():
+    """Print table 4: free-wake trims, frozen vs Pitt-Peters, beside the linear inflow."""
+    print("| rotor | mu | trim inflow | least damped (Floquet, frozen), 1/s | lag 1 frozen "
+          "(collective / cyclic / differential) | lag 1 Pitt-Peters | flap 1 frozen "
+          "| flap 1 Pitt-Peters |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|")
+    for name in ROTORS:
+        for mu, tilt in SEED:
+            for label, tr in (("linear", trimmed(name, mu, tilt)),
+                              ("free wake", free_wake_trimmed(name, mu, tilt))):  # fmt: skip
+                fl = stability(tr, "floquet")
+                least = next(m for m in fl.modes if m.frequency_per_rev < MAX_FREQUENCY)
+                frozen = stability(tr, "mbc")
+                dynamic = stability(tr, "mbc", dynamic_inflow=PittPeters())
+                cells = coordinate_cells(frozen, dynamic, "real_part_per_s")
+                print(f"| {name} | {mu} | {label} | {least.label} {least.order} "
+                      f"{least.real_part_per_s:.3f} | " + " | ".join(cells) + " |",
+                      flush=True)  # fmt: skip
+
+
 if __name__ == "__main__":
     t0 = time.perf_counter()
+    if "--free-wake" in sys.argv[1:]:
+        free_wake_table()
+        print(f"wall time {time.perf_counter() - t0:.0f} s", file=sys.stderr)
+        raise SystemExit(0)
     lowest_table()
     inflow_table()
     frequencies_table()
