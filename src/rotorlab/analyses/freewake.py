@@ -30,6 +30,7 @@ from ..aero.freewake.wake import FreeWakeSettings, FreeWakeSolution, sample_blad
 from ..aero.inflow import LinearInflow, TabulatedInflow
 from ..errors import ConvergenceError
 from ..model import RotorModel
+from ..reprs import brief_repr
 from ..structure.beam import StructureSettings
 from .trim import TrimResult, TrimSettings, trim
 
@@ -141,6 +142,8 @@ class FreeWakeTrimResult:
     converged : bool
     wall_time_s : float
     """
+
+    __repr__ = brief_repr
 
     trim: TrimResult
     linear: TrimResult

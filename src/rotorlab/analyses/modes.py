@@ -16,6 +16,7 @@ from scipy.optimize import linear_sum_assignment
 
 from ..definition import RotorDefinition
 from ..errors import _MISSING, DefinitionError, Problem
+from ..reprs import brief_repr
 from ..solvers.eigen import quadratic_eigen
 from ..solvers.newton import newton
 from ..structure.beam import BeamModel, StructureSettings, build_beam
@@ -72,6 +73,8 @@ class ModesResult:
         State linearized about (zeros: undeformed blade).
     settings : StructureSettings
     """
+
+    __repr__ = brief_repr
 
     rotor_name: str
     omega_rad_s: float
@@ -308,6 +311,8 @@ class FanResult:
         Dominant energy group of each tracked mode at each speed: branches that veer
         (flap-lag coupling through twist and Coriolis forces) change character.
     """
+
+    __repr__ = brief_repr
 
     rotor_name: str
     nominal_omega_rad_s: float

@@ -22,6 +22,7 @@ from ..aero.inflow import UniformInflow
 from ..definition import RotorDefinition
 from ..definition.flight import FlightCondition, WindTunnelTrim
 from ..errors import ConvergenceError
+from ..reprs import brief_repr
 from ..structure.beam import BeamModel, StructureSettings, build_beam
 from .modes import static_equilibrium
 from .trim import TrimSettings, trim
@@ -49,6 +50,8 @@ def non_actuated(rotor: RotorDefinition) -> RotorDefinition:
 class Equilibrium:
     """One hover equilibrium: flap displacement along the span and how it was found."""
 
+    __repr__ = brief_repr
+
     rotor_name: str
     r_m: np.ndarray
     flap_m: np.ndarray
@@ -70,6 +73,8 @@ class Equilibrium:
 @dataclass
 class MorphResult:
     """Actuated vs non-actuated hover equilibrium."""
+
+    __repr__ = brief_repr
 
     actuated: Equilibrium
     reference: Equilibrium

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from ..reprs import brief_repr
 from ..solvers.eigen import quadratic_eigen
 from ..solvers.floquet import RK4, Magnus, floquet_from_monodromy
 from ..solvers.fourier import FourierBasis, harmonics
@@ -107,6 +108,8 @@ class StabilityMode:
 @dataclass
 class StabilityResult:
     """Modes sorted from least to most damped (by the real part of the exponent)."""
+
+    __repr__ = brief_repr
 
     rotor_name: str
     method: str

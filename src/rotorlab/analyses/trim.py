@@ -36,6 +36,7 @@ from ..definition.flight import (
 from ..errors import ConvergenceError, DefinitionError, Problem
 from ..model import AeroSettings, RotorModel
 from ..operating_point import OperatingPoint
+from ..reprs import brief_repr
 from ..solvers.fourier import FourierBasis, harmonics
 from ..solvers.harmonic_balance import ExtraEquations, HarmonicBalanceResult, solve_harmonic_balance
 from ..structure.beam import StructureSettings
@@ -109,6 +110,8 @@ class TrimResult:
         Fourier coefficients of one blade's root loads.
     wall_time_s : float
     """
+
+    __repr__ = brief_repr
 
     model: RotorModel
     flight: FlightCondition

@@ -25,7 +25,7 @@ from .newton import NewtonReport, converged
 _H = 1e-30
 
 
-@dataclass
+@dataclass(repr=False)
 class HarmonicBalanceResult(NewtonReport):
     """Converged periodic solution, with the :class:`NewtonReport` fields (keywords).
 

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import ConvergenceError
+from ..reprs import brief_repr
 
 
 @dataclass(kw_only=True)
@@ -27,6 +28,8 @@ class NewtonReport:
         The residual norm at every iterate, first to last.
     """
 
+    __repr__ = brief_repr
+
     success: bool
     message: str
     nit: int
@@ -42,7 +45,7 @@ def converged(nit: int, nfev: int, njev: int, residual_norm: float, history: lis
                 residual_norm=residual_norm, history=history)  # fmt: skip
 
 
-@dataclass
+@dataclass(repr=False)
 class NewtonResult(NewtonReport):
     """Outcome of :func:`newton`, with the :class:`NewtonReport` fields (keywords).
 

@@ -45,6 +45,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ...reprs import brief_repr
 from .cores import LambOseenCore, VatistasCore, squire_core_radius
 from .gpu import choose_kernel
 
@@ -255,6 +256,8 @@ class BladeSample:
         Tip-vortex release point (m).
     """
 
+    __repr__ = brief_repr
+
     psi: np.ndarray
     x_nodes: np.ndarray
     nodes: np.ndarray
@@ -378,6 +381,8 @@ class FreeWakeSolution:
         The sweep after which the relaxation was judged stalled
         (``FreeWakeSettings.stall_sweeps``; 0: it was not).
     """
+
+    __repr__ = brief_repr
 
     psi: np.ndarray
     geometry: np.ndarray
