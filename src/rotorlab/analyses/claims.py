@@ -56,7 +56,9 @@ DAMPING_DOC = "docs/study.md#damping-units"
 
 
 def _claim(key, claim, seed, pairs, measure, judge, band, *, seed_value, unit, meaning, link,
-           distance):  # fmt: skip
+           distance=None):  # fmt: skip
+    """Measure one claim over ``pairs``; ``judge`` a :class:`_Band` gives its own distance."""
+    distance = judge.distance if distance is None else distance
     about = {"key": key, "seed_value": seed_value, "unit": unit, "meaning": meaning,
              "link": link}  # fmt: skip
     if not pairs:
@@ -75,6 +77,43 @@ def _claim(key, claim, seed, pairs, measure, judge, band, *, seed_value, unit, m
         "distance": float(max(distance(v) for _, v in values)),
         **about,
     }
+
+
+class _Band:
+    """A claim's band ``lo .. hi``, each end closed or open, linear or on a log scale.
+
+    One object judges a value (``band(v)``) and measures how far outside it lies
+    (``distance``, in band widths), so the two cannot disagree.  A tuple of bands judges
+    a tuple of values part by part, its distance the sum of the parts'.
+    """
+
+    def __init__(self, lo, hi, *, ratio=False, closed=(True, True)):
+        self.lo, self.hi, self.ratio, self.closed = lo, hi, ratio, closed
+
+    def __call__(self, v) -> bool:
+        low = self.lo <= v if self.closed[0] else self.lo < v
+        return bool(low and (v <= self.hi if self.closed[1] else v < self.hi))
+
+    def distance(self, v) -> float:
+        """Distance of ``v`` from the band in band widths (0 inside; ratios on a log scale)."""
+        return _outside_ratio(v, self.lo, self.hi) if self.ratio else _outside(v, self.lo, self.hi)
+
+
+class _Bands:
+    """Bands for the parts of a tuple value: all must hold, distances add."""
+
+    def __init__(self, *bands):
+        self.bands = bands
+
+    def __call__(self, v) -> bool:
+        return all(b(x) for b, x in zip(self.bands, v, strict=True))
+
+    def distance(self, v) -> float:
+        """Sum of the parts' distances."""
+        return sum(b.distance(x) for b, x in zip(self.bands, v, strict=True))
+
+
+_OPEN = (False, False)
 
 
 def _outside(v, lo, hi):
@@ -172,13 +211,12 @@ def seed_claims(results: dict) -> list[dict]:
             lambda b, s: max(
                 abs(s["controls_deg"][k] - b["controls_deg"][k]) for k in b["controls_deg"]
             ),
-            lambda v: v < 0.5,
+            _Band(0.0, 0.5, closed=(True, False)),
             "largest control change < 0.5 deg",
             seed_value="about 0 deg",
             unit="deg",
             meaning="largest |smart - baseline| of the three controls, deg",
             link=CLAIMS_DOC,
-            distance=lambda v: _outside(v, 0.0, 0.5),
         ),
         _claim(
             "lag_mean",
@@ -188,13 +226,12 @@ def seed_claims(results: dict) -> list[dict]:
             lambda b, s: _pct(
                 abs(s["tip_summary"]["lag_mean_m"]), abs(b["tip_summary"]["lag_mean_m"])
             ),
-            lambda v: 15 <= v <= 45,
+            _Band(15.0, 45.0),
             "change of the mean tip lag magnitude in +15 .. +45 %",
             seed_value="+30 %",
             unit="%",
             meaning="|smart| / |baseline| - 1 of the mean tip lag, %",
             link=LOADS_DOC,
-            distance=lambda v: _outside(v, 15.0, 45.0),
         ),
         _claim(
             "flap_amplitude",
@@ -204,13 +241,12 @@ def seed_claims(results: dict) -> list[dict]:
             lambda b, s: _pct(
                 s["tip_summary"]["flap_amplitude_m"], b["tip_summary"]["flap_amplitude_m"]
             ),
-            lambda v: 15 <= v <= 45,
+            _Band(15.0, 45.0),
             "change of the tip flap half peak-to-peak in +15 .. +45 %",
             seed_value="+30 %",
             unit="%",
             meaning="smart / baseline - 1 of the tip flap amplitude, %",
             link=LOADS_DOC,
-            distance=lambda v: _outside(v, 15.0, 45.0),
         ),
         _claim(
             "torsion",
@@ -224,13 +260,12 @@ def seed_claims(results: dict) -> list[dict]:
                     b["tip_summary"]["twist_amplitude_deg"],
                 ),
             ),
-            lambda v: abs(v[0]) < 0.1 and abs(v[1]) < 10,
+            _Bands(_Band(-0.1, 0.1, closed=_OPEN), _Band(-10.0, 10.0, closed=_OPEN)),
             "tip twist mean within 0.1 deg and amplitude within 10 %",
             seed_value="mean 0 deg, amplitude 0 %",
             unit="deg, %",
             meaning="tip twist mean: smart - baseline, deg; amplitude: smart / baseline - 1, %",
             link=LOADS_DOC,
-            distance=lambda v: _outside(v[0], -0.1, 0.1) + _outside(v[1], -10.0, 10.0),
         ),
         _claim(
             "flap_phase",
@@ -240,13 +275,12 @@ def seed_claims(results: dict) -> list[dict]:
             lambda b, s: _angle(
                 s["tip_summary"]["flap_1rev_phase_deg"] - b["tip_summary"]["flap_1rev_phase_deg"]
             ),
-            lambda v: abs(v) < 10,
+            _Band(-10.0, 10.0, closed=_OPEN),
             "1/rev tip flap phase within 10 deg",
             seed_value="0 deg",
             unit="deg",
             meaning="smart - baseline 1/rev tip flap phase, deg",
             link=CLAIMS_DOC,
-            distance=lambda v: _outside(v, -10.0, 10.0),
         ),
         _claim(
             "in_plane_4rev",
@@ -256,13 +290,12 @@ def seed_claims(results: dict) -> list[dict]:
             lambda b, s: (
                 s["hub_loads_nbrev"]["in_plane_force"] / b["hub_loads_nbrev"]["in_plane_force"]
             ),
-            lambda v: 0.8 <= v < 1.0,
+            _Band(0.8, 1.0, ratio=True, closed=(True, False)),
             "smart / baseline in [0.8, 1.0)",
             seed_value="slightly below 1x",
             unit="ratio",
             meaning="smart / baseline 4/rev in-plane hub force",
             link=LOADS_DOC,
-            distance=lambda v: _outside_ratio(v, 0.8, 1.0),
         ),
         _claim(
             "out_of_plane_4rev",
@@ -273,13 +306,12 @@ def seed_claims(results: dict) -> list[dict]:
                 s["hub_loads_nbrev"]["out_of_plane_force"]
                 / b["hub_loads_nbrev"]["out_of_plane_force"]
             ),
-            lambda v: 3.0 <= v <= 5.0,
+            _Band(3.0, 5.0, ratio=True),
             "smart / baseline in [3, 5]",
             seed_value="4x",
             unit="ratio",
             meaning="smart / baseline 4/rev out-of-plane hub force",
             link=LOADS_DOC,
-            distance=lambda v: _outside_ratio(v, 3.0, 5.0),
         ),
         _claim(
             "moments_4rev",
@@ -289,13 +321,12 @@ def seed_claims(results: dict) -> list[dict]:
             lambda b, s: (
                 s["hub_loads_nbrev"]["in_plane_moment"] / b["hub_loads_nbrev"]["in_plane_moment"]
             ),
-            lambda v: 0.8 <= v <= 1.25,
+            _Band(0.8, 1.25, ratio=True),
             "smart / baseline in [0.8, 1.25]",
             seed_value="about 1x",
             unit="ratio",
             meaning="smart / baseline 4/rev in-plane hub moment",
             link=LOADS_DOC,
-            distance=lambda v: _outside_ratio(v, 0.8, 1.25),
         ),
         _claim(
             "damping_masses",
@@ -344,13 +375,12 @@ def seed_claims(results: dict) -> list[dict]:
             + ", ".join(f"{r:.2f}" for r in _seed_row1_ratios()),
             lin_fw,
             lambda lin, fw: _least(fw) / _least(lin),
-            lambda v: 1.5 <= v <= 3.0,
+            _Band(1.5, 3.0, ratio=True),
             "free wake / linear least-damped real part in [1.5, 3]",
             seed_value=f"{min(_seed_row1_ratios()):.2f}x .. {max(_seed_row1_ratios()):.2f}x",
             unit="ratio",
             meaning="free wake / linear least-damped real part, per rotor and flight",
             link=DAMPING_DOC,
-            distance=lambda v: _outside_ratio(v, 1.5, 3.0),
         )
     )
     return out
