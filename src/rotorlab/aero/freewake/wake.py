@@ -34,7 +34,12 @@ Filaments (strengths from the bound circulation by Kutta-Joukowski, ``Gamma = L'
   truncated helix under-predicts the inflow (in hover, by half its missing semi-infinite
   cylinder); the far wake restores it (tested by convergence in its length).
 
-Shed (spanwise) vorticity is not modelled: the quasi-steady section theory carries none.
+Shed (spanwise) vorticity is not modelled by default: the quasi-steady section theory
+carries none.  ``NearWake(shed=True)`` adds it over the near-wake ages: spanwise segments
+joining adjacent trailed lines at each age node (the outermost one to the tip-vortex
+marker), of strength minus the change of bound circulation between consecutive releases,
+so that the near wake is a vortex-ring lattice whose every interior node conserves
+vorticity (``rotorlab.aero.freewake.shed``: the lattice, its symbols and sources).
 """
 
 from __future__ import annotations
@@ -48,6 +53,7 @@ import numpy as np
 from ...reprs import brief_repr
 from .cores import LambOseenCore, VatistasCore, squire_core_radius
 from .gpu import choose_kernel
+from .shed import shed_segments, shed_strengths, strip_circulation
 
 
 @dataclass(frozen=True)
@@ -62,12 +68,16 @@ class NearWake:
     age_deg : float
         Wake age over which the sheet is kept (deg), a multiple of the azimuth step.
     core_radius_chord : float
-        Core radius of the trailed lines / reference chord.
+        Core radius of the trailed lines (and of the shed segments) / reference chord.
+    shed : bool
+        Add the shed (spanwise) segments of the near-wake lattice
+        (``rotorlab.aero.freewake.shed``); off by default.
     """
 
     panels: int = 10
     age_deg: float = 30.0
     core_radius_chord: float = 0.25
+    shed: bool = False
 
     def __post_init__(self):
         _check(self.panels >= 2, "NearWake.panels", self.panels, "an integer >= 2")
@@ -360,6 +370,9 @@ class FreeWakeSolution:
         Tip-vortex strength by release azimuth (m^2/s).
     near : (n, K + 1, E' , 3) array or None
         Near-wake trailer points (m).
+    shed : (n, K + 1, E) array or None
+        Shed strengths ``S[i, k, e]`` (m^2/s, root to tip) of the near-wake lattice at time
+        ``psi_i``, age ``k dpsi``, strip ``e`` (``NearWake(shed=True)``; else ``None``).
     blade_inflow : (n, J_nodes) array
         Induced inflow ratio ``lambda_i`` (positive down) at the lifting-line nodes.
     history : list of float
@@ -403,6 +416,7 @@ class FreeWakeSolution:
     cycle_sweeps: int = 0
     average_spread: float = math.nan
     stalled_at: int = 0
+    shed: np.ndarray | None = None
 
     def inflow(self):
         """Return the disk inflow as a :class:`~rotorlab.aero.inflow.TabulatedInflow`."""
@@ -519,6 +533,26 @@ def solve_free_wake(
     else:
         near = None
         nw_src = None
+    shed = None
+    if nw is not None and nw.shed:
+        # Shed segments of the near-wake lattice (rotorlab.aero.freewake.shed): rows
+        # 1..K of the inner strips are rigid like the sheet; the outermost strip ends on
+        # the free tip-vortex marker (added each sweep); row 0 lies on the blade and, like
+        # the bound vortex, is seen by the markers only.
+        shed = shed_strengths(strip_circulation(gp, peak), K)  # (n, K+1, E)
+        sh_a, sh_b = shed_segments(near, sample.release[:, None].repeat(K + 1, axis=1))
+        sh_rc = np.full(shed.shape, nw.core_radius_chord * sample.chord)
+
+        def blades(a):
+            return a[shift].reshape(n, -1, *a.shape[3:])
+
+        rows = (slice(1, None), slice(0, E - 1))
+        nw_src = [
+            np.concatenate([a, blades(b[:, rows[0], rows[1]])], axis=1)
+            for a, b in zip(nw_src, (sh_a, sh_b, shed, sh_rc), strict=True)
+        ]
+        blade_rows = [blades(b[:, :1]) for b in (sh_a, sh_b, shed, sh_rc)]
+        tip_shed = [blades(b[:, 1:, E - 1 :]) for b in (sh_a, shed, sh_rc)]
     ed = sample.edges
     bd_src = [
         ed[shift][:, :, :-1].reshape(n, -1, 3),
@@ -526,6 +560,8 @@ def solve_free_wake(
         gp[shift].reshape(n, -1),
         np.full((n, Nb * E), st.bound_core_radius_chord * sample.chord),
     ]
+    if shed is not None:
+        bd_src = [np.concatenate([a, b], axis=1) for a, b in zip(bd_src, blade_rows, strict=True)]
 
     warm = initial is not None and initial.geometry.shape == (n, J + 1, 3)
     if warm:
@@ -547,6 +583,7 @@ def solve_free_wake(
     fixed = [a[g_rows] for a in nw_src] if nw_src is not None else None
     bound = [a[g_rows] for a in bd_src]
     rc_tips = np.broadcast_to(np.tile(rc_tip, Nb), (n_eval, Nb * rc_tip.size))
+    tip_fixed = [a[g_rows] for a in tip_shed] if shed is not None else None
 
     def velocities(P, v_far, markers=True, nodes=True):
         """Marker velocities (n, J + 1, 3) and blade-node induced velocity (n, J_nodes).
@@ -566,6 +603,13 @@ def solve_free_wake(
         ]
         if fixed is not None:
             src = [np.concatenate([a, b], axis=1) for a, b in zip(src, fixed, strict=True)]
+        if tip_fixed is not None:
+            # The outermost strip's shed segments end on the tip-vortex markers of ages
+            # 1..K (the junction of the tip vortex with the sheet).
+            tip_end = P[:, 1 : K + 1][s].reshape(n_eval, -1, 3)
+            start, g, rc = tip_fixed
+            src = [np.concatenate([a, b], axis=1) for a, b in zip(src, (start, tip_end, g, rc),
+                                                                   strict=True)]  # fmt: skip
         # Markers see bound vortices too; the lifting line sees every wake filament
         # with at least the blade core (strip theory cannot resolve a vortex closer
         # than that, and a marker passing a node must not spike the airloads).
@@ -685,6 +729,7 @@ def solve_free_wake(
         far=far,
         gamma_tip=gamma_tip,
         near=near,
+        shed=shed,
         blade_inflow=-blade_w / (Om * R),
         x_nodes=sample.x_nodes,
         history=history,

@@ -1,0 +1,176 @@
+"""Shed vorticity of the near-wake lattice (``NearWake(shed=True)``).
+
+Invariants no implementation can fake: Helmholtz's theorem (``div omega = 0``: at every
+node of a vortex lattice the strengths of the segments meeting there sum to zero;
+Katz & Plotkin, Low-Speed Aerodynamics, 2nd ed., sec. 2.8 and ch. 13; Leishman,
+Principles of Helicopter Aerodynamics, 2nd ed., ch. 10), checked by the positions of
+the segments' ends; Kelvin's limit (circulation independent of azimuth sheds nothing,
+so the hover wake is the one without shed segments); and Biot-Savart of the shed
+segments, written here from their definition, is what the lifting line sees.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from rotorlab.aero.freewake.biot_savart import induced_velocity_reference
+from rotorlab.aero.freewake.wake import FreeWakeSettings, NearWake, sample_blade, solve_free_wake
+from rotorlab.aero.inflow import LinearInflow
+from rotorlab.analyses.trim import TrimSettings, flight_condition, trim
+from rotorlab.definition import load_rotor
+from rotorlab.definition.flight import WindTunnelTrim
+
+SEED = WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0)
+
+
+def _linear_trim(mu, tilt):
+    return trim(load_rotor("bo105-baseline"), flight_condition(mu, tilt), SEED,
+                inflow=LinearInflow(), settings=TrimSettings(harmonics=4))  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def forward_sample():
+    """Blade sample at mu = 0.25 with an extra 1/rev and 2/rev circulation.
+
+    The extra 2/rev grows with radius, so the peak of the circulation moves between
+    panels around the azimuth (the lattice's outboard strips change with it).
+    """
+    st = FreeWakeSettings(near_wake=NearWake(age_deg=60.0, shed=True))
+    smp = sample_blade(_linear_trim(0.25, 4.0), st.azimuths(4), st)
+    x = np.linspace(0.0, 1.0, smp.gamma_panels.shape[1])[None, :]
+    psi = smp.psi[:, None]
+    g = smp.gamma_panels * (1 + 0.3 * np.cos(psi) + 0.4 * x * np.sin(2 * psi))
+    return dataclasses.replace(smp, gamma_panels=g), st
+
+
+def _peak(sample):
+    """Panel of the circulation peak over the outboard half, by release azimuth."""
+    gp = sample.gamma_panels
+    centres = 0.5 * (sample.edges_r[1:] + sample.edges_r[:-1])
+    out = np.flatnonzero(centres >= 0.5 * sample.radius)
+    return out[np.argmax(np.abs(gp[:, out]), axis=1)]
+
+
+def _lattice(sample, sol, i):
+    """Segments (start, end, strength) of the reference blade's near wake at time i.
+
+    Written from the definition: bound vortices ``Gamma_e``; trailed lines at the edges
+    inboard of the peak, ``Gamma_{e-1} - Gamma_e`` averaged over the two releases of each
+    segment; the tip vortex, ``Gamma_max`` averaged likewise, over the near-wake ages and
+    one more segment; the shed segments of ``sol.shed`` joining adjacent edges at each
+    age, the outermost one ending on the tip-vortex marker.
+    """
+    n, E = sample.gamma_panels.shape
+    near, P = sol.near[i], sol.geometry[i]
+    K = near.shape[0] - 1
+    gp, peak = sample.gamma_panels, _peak(sample)
+    starts, ends, g = [], [], []
+
+    def add(a, b, s):
+        starts.append(a)
+        ends.append(b)
+        g.append(s)
+
+    for e in range(E):
+        add(sample.edges[i, e], sample.edges[i, e + 1], gp[i, e])
+    trail = np.zeros((n, E))
+    for c in range(n):
+        for e in range(peak[c] + 1):
+            trail[c, e] = (gp[c, e - 1] if e else 0.0) - gp[c, e]
+    for k in range(K):
+        a, b = (i - k) % n, (i - k - 1) % n
+        for e in range(E):
+            add(near[k, e], near[k + 1, e], 0.5 * (trail[a, e] + trail[b, e]))
+    for k in range(K + 1):
+        add(P[k], P[k + 1], 0.5 * (sol.gamma_tip[(i - k) % n] + sol.gamma_tip[(i - k - 1) % n]))
+    for k in range(K + 1):
+        for e in range(E):
+            add(near[k, e], near[k, e + 1] if e < E - 1 else P[k], sol.shed[i, k, e])
+    return np.array(starts), np.array(ends), np.array(g)
+
+
+def _balance(point, starts, ends, g):
+    """Strength into ``point`` minus strength out of it (m^2/s)."""
+    into = np.all(ends == point, axis=1)
+    out = np.all(starts == point, axis=1)
+    return float(g[into].sum() - g[out].sum())
+
+
+def test_shed_lattice_conserves_vorticity_at_every_interior_node(forward_sample):
+    """Helmholtz at the near-wake lattice's nodes, for circulation varying with azimuth.
+
+    Interior sheet nodes (ages 1 .. K - 1, every edge), the tip-vortex nodes of ages
+    1 .. K and the blade's nodes inboard of the peak: in = out to round-off.
+    """
+    smp, st = forward_sample
+    sol = solve_free_wake(smp, dataclasses.replace(st, max_iter=2))
+    n, E = smp.gamma_panels.shape
+    K = sol.near.shape[1] - 1
+    assert K == 6 and sol.shed.shape == (n, K + 1, E)
+    scale = float(np.max(np.abs(sol.gamma_tip)))
+    # circulation varying around the azimuth sheds, by about the change over a step
+    assert np.max(np.abs(sol.shed)) > 0.02 * scale
+    peak = _peak(smp)
+    assert peak.min() < peak.max()  # the peak moves: the outboard strips change
+    worst = 0.0
+    for i in range(n):
+        segments = _lattice(smp, sol, i)
+        nodes = [sol.near[i, k, e] for k in range(1, K) for e in range(E)]
+        nodes += [sol.geometry[i, k] for k in range(1, K + 1)]
+        nodes += [sol.near[i, 0, e] for e in range(peak.min() + 1)]
+        for p in nodes:
+            worst = max(worst, abs(_balance(p, *segments)))
+    assert worst < 1e-12 * scale, worst
+
+
+def test_shed_segments_are_what_the_lifting_line_sees(forward_sample):
+    """The blade inflow with shed segments minus without: their Biot-Savart, written here.
+
+    One sweep from the same initial geometry, so the difference is the shed rows of ages
+    1 .. K of every blade (the row on the blade itself is a source for the markers only),
+    seen with at least the blade core.
+    """
+    smp, st = forward_sample
+    on = solve_free_wake(smp, dataclasses.replace(st, max_iter=1, relaxation=1e-12))
+    off = solve_free_wake(smp, dataclasses.replace(st, max_iter=1, relaxation=1e-12,
+                                                   near_wake=NearWake(age_deg=60.0)))  # fmt: skip
+    n, E = smp.gamma_panels.shape
+    K = on.near.shape[1] - 1
+    Nb, R, om = smp.n_blades, smp.radius, smp.omega
+    rc = max(st.near_wake.core_radius_chord, st.blade_core_radius_chord) * smp.chord
+    expected = np.zeros(on.blade_inflow.shape)
+    for i in range(n):
+        parts = []
+        for b in range(Nb):
+            s = (i + b * n // Nb) % n
+            a, z, g = _lattice(smp, on, s)
+            parts.append((a[-(K + 1) * E :][E:], z[-(K + 1) * E :][E:], g[-(K + 1) * E :][E:]))
+        a, z, g = (np.concatenate(p) for p in zip(*parts, strict=True))
+        w = induced_velocity_reference(smp.nodes[i], a, z, g, np.full(g.size, rc), st.core)
+        expected[i] = -w[:, 2] / (om * R)
+    got = on.blade_inflow - off.blade_inflow
+    assert np.max(np.abs(expected)) > 1e-3 * np.max(np.abs(off.blade_inflow))
+    assert np.max(np.abs(got - expected)) < 1e-9 * np.max(np.abs(off.blade_inflow))
+
+
+def test_axisymmetric_hover_sheds_nothing():
+    """Circulation independent of azimuth (hover) sheds nothing: the same wake.
+
+    The shed strengths are zero and the blade inflow and the geometry equal the wake's
+    without shed segments to round-off.
+    """
+    lin = trim(load_rotor("bo105-baseline"), flight_condition(0.0, 0.0),
+               WindTunnelTrim(thrust=25000.0), inflow=LinearInflow(),
+               settings=TrimSettings(harmonics=4))  # fmt: skip
+    sols = {}
+    for shed in (False, True):
+        st = FreeWakeSettings(near_wake=NearWake(age_deg=90.0, shed=shed), max_iter=10)
+        sols[shed] = solve_free_wake(sample_blade(lin, st.azimuths(4), st), st)
+    assert sols[False].shed is None
+    assert np.all(sols[True].shed == 0.0)
+    scale = np.max(np.abs(sols[False].blade_inflow))
+    assert np.max(np.abs(sols[True].blade_inflow - sols[False].blade_inflow)) < 1e-12 * scale
+    assert np.max(np.abs(sols[True].geometry - sols[False].geometry)) < 1e-12 * lin.model.radius
