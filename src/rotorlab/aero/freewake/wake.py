@@ -535,6 +535,11 @@ def solve_free_wake(
         nw_src = None
     shed = None
     if nw is not None and nw.shed:
+        if K > J + F:
+            raise ValueError(
+                f"NearWake(shed=True).age_deg = {nw.age_deg}: the shed segments end on the tip "
+                f"vortex, which is {math.degrees((J + F) * d):.0f} deg long here"
+            )
         # Shed segments of the near-wake lattice (rotorlab.aero.freewake.shed): rows
         # 1..K of the inner strips are rigid like the sheet; the outermost strip ends on
         # the free tip-vortex marker (added each sweep); row 0 lies on the blade and, like
@@ -605,8 +610,8 @@ def solve_free_wake(
             src = [np.concatenate([a, b], axis=1) for a, b in zip(src, fixed, strict=True)]
         if tip_fixed is not None:
             # The outermost strip's shed segments end on the tip-vortex markers of ages
-            # 1..K (the junction of the tip vortex with the sheet).
-            tip_end = P[:, 1 : K + 1][s].reshape(n_eval, -1, 3)
+            # 1..K, free or far (the junction of the tip vortex with the sheet).
+            tip_end = full[:, 1 : K + 1][s].reshape(n_eval, -1, 3)
             start, g, rc = tip_fixed
             src = [np.concatenate([a, b], axis=1) for a, b in zip(src, (start, tip_end, g, rc),
                                                                    strict=True)]  # fmt: skip
