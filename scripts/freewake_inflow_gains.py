@@ -13,10 +13,22 @@ inflow (the linear trim's):
   shaft 4 deg; 25 kN, hub moments 10 N m), each about its coupled free-wake trim.
 
     python3 scripts/freewake_inflow_gains.py
+    python3 scripts/freewake_inflow_gains.py --shed
+
+``--shed`` prints each case without and with the shed segments of the near-wake lattice
+(``NearWake(shed=True)``; in hover with the sheet kept for 30, 720 and 1440 deg), and
+whether the hover gains meet the cyclic-gain test of tests/verification/test_free_wake.py
+(``L_11, L_22 > 0``, ``0.5 < L_11 / L_11,PP < 2``, ``|L_12| < 0.3 L_11``); then the seed
+trims' controls and 4/rev hub loads without and with it, and their wall times.  A
+trim that does not converge with the default coupling is tried again averaging the wake
+over 8 cycles of its limit cycle per pass (``CouplingSettings(cycles_per_pass=8)``).
 """
 
 from __future__ import annotations
 
+import argparse
+import dataclasses
+import math
 import os
 import time
 
@@ -25,10 +37,11 @@ import numpy as np
 from rotorlab.aero.dynamic_inflow import PittPeters
 from rotorlab.aero.freewake.wake import FreeWakeSettings, NearWake, sample_blade, solve_free_wake
 from rotorlab.aero.inflow import LinearInflow
-from rotorlab.analyses.freewake import free_wake_trim, identify_inflow_gains
+from rotorlab.analyses.freewake import CouplingSettings, free_wake_trim, identify_inflow_gains
 from rotorlab.analyses.trim import TrimSettings, flight_condition, trim
 from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import WindTunnelTrim
+from rotorlab.errors import ConvergenceError
 
 SEED = WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0)
 CASES = [("bo105-baseline", 0.15, 2.0), ("bo105-smart", 0.15, 2.0),
@@ -47,8 +60,127 @@ def _row(label: str, L: np.ndarray, linear) -> str:
     return f"| {label} | {fmt(L)} | {fmt(pp)} | {L[0, 0] / pp[0, 0]:.2f} |"
 
 
+def _cyclic_test(L: np.ndarray, pp: np.ndarray) -> str:
+    """Whether ``L`` meets the hover cyclic-gain test (its assertions, not run by pytest)."""
+    ok = (L[1, 1] > 0 and L[2, 2] > 0 and 0.5 < L[1, 1] / pp[1, 1] < 2
+          and abs(L[1, 2]) < 0.3 * L[1, 1])  # fmt: skip
+    return "passes" if ok else "fails"
+
+
+def _shed_tables():
+    """Gains and seed trims without and with the shed segments (``--shed``)."""
+    print(f"{os.cpu_count()} CPUs; L rows l_0, l_1c, l_1s; columns C_T, C_c, C_s\n")
+    print("| case | shed | free wake L | Pitt-Peters L | L_00 ratio | L_11 ratio | cyclic test |")
+    print("|---|---|---|---|---|---|---|")
+    t0 = time.perf_counter()
+    rotor = load_rotor("bo105-baseline")
+    lin = trim(rotor, flight_condition(0.0, 0.0), WindTunnelTrim(thrust=25000.0),
+               inflow=LinearInflow(), settings=TrimSettings(harmonics=4))  # fmt: skip
+
+    def row(label, shed, L, linear, hover):
+        cells = _row(label, L, linear).split(" | ")
+        pp = _pitt_peters(linear)
+        test = _cyclic_test(L, pp) if hover else "-"
+        print(f"{cells[0]} | {'on' if shed else 'off'} | {cells[1]} | {cells[2]} | "
+              f"{L[0, 0] / pp[0, 0]:.2f} | {L[1, 1] / pp[1, 1]:.2f} | {test} |",
+              flush=True)  # fmt: skip
+
+    for age in (30.0, 720.0, 1440.0):
+        for shed in (False, True):
+            st = FreeWakeSettings(near_wake=NearWake(age_deg=age, shed=shed))
+            wake = solve_free_wake(sample_blade(lin, st.azimuths(4), st), st)
+            L = identify_inflow_gains(lin, wake)["gains"]
+            row(f"hover, {age:.0f} deg sheet", shed, L, lin, True)
+    trims = {}
+    for name, mu, tilt in CASES:
+        for shed in (False, True):
+            st = FreeWakeSettings(near_wake=NearWake(shed=shed))
+            label = f"{name}, mu = {mu}"
+            try:
+                fw = free_wake_trim(load_rotor(name), flight_condition(mu, tilt), SEED,
+                                    settings=TrimSettings(harmonics=8), wake=st)  # fmt: skip
+            except ConvergenceError as err:
+                print(f"| {label} | {'on' if shed else 'off'} | the trim did not converge: "
+                      f"{err.args[0][:110]}; again with 8 cycles per pass | | | | |",
+                      flush=True)  # fmt: skip
+                label += ", 8 cycles per pass"
+                try:
+                    fw = free_wake_trim(load_rotor(name), flight_condition(mu, tilt), SEED,
+                                        settings=TrimSettings(harmonics=8), wake=st,
+                                        coupling=CouplingSettings(cycles_per_pass=8))  # fmt: skip
+                except ConvergenceError as again:
+                    trims[(name, mu, shed)] = again
+                    continue
+            trims[(name, mu, shed)] = fw
+            row(label, shed, identify_inflow_gains(fw.trim, fw.wake)["gains"], fw.linear,
+                False)  # fmt: skip
+        # Like for like: the shed wake at the circulation of the trim without it.
+        off = trims[(name, mu, False)]
+        st = dataclasses.replace(off.wake.settings, near_wake=NearWake(shed=True))
+        wake = solve_free_wake(sample_blade(off.trim, off.wake.psi.size, st), st, initial=off.wake)
+        row(f"{name}, mu = {mu}, the trim without shed", True,
+            identify_inflow_gains(off.trim, wake)["gains"], off.linear, False)  # fmt: skip
+    print(f"\n{time.perf_counter() - t0:.0f} s\n")
+    print(
+        "| case | shed | theta_0, theta_1c, theta_1s (deg) | 4/rev in-plane force, out-of-plane "
+        "force (N), in-plane moment (N m) | passes | wall time (s) |"
+    )
+    print("|---|---|---|---|---|---|")
+    for name, mu, _ in CASES:
+        for shed in (False, True):
+            fw = trims[(name, mu, shed)]
+            if isinstance(fw, ConvergenceError):
+                print(f"| {name}, mu = {mu} | {'on' if shed else 'off'} | did not converge | | "
+                      f"{len(getattr(fw, 'passes', []))} | |")  # fmt: skip
+                continue
+            c = fw.trim.controls
+            nb = fw.trim.hub.nbrev()
+            ctrl = ", ".join(f"{math.degrees(c[k]):.3f}" for k in ("theta0", "theta1c", "theta1s"))
+            hub = (f"{nb['in_plane_force']:.1f}, {nb['out_of_plane_force']:.1f}, "
+                   f"{nb['in_plane_moment']:.1f}")  # fmt: skip
+            passes = f"{len(fw.history)}" + (
+                f" ({fw.coupling.cycles_per_pass} cycles per pass)"
+                if fw.coupling.cycles_per_pass > 1 else "")  # fmt: skip
+            print(f"| {name}, mu = {mu} | {'on' if shed else 'off'} | {ctrl} | {hub} | "
+                  f"{passes} | {fw.wall_time_s:.1f} |")  # fmt: skip
+        off, on = trims[(name, mu, False)], trims[(name, mu, True)]
+        if isinstance(on, ConvergenceError):
+            continue
+        d = max(abs(math.degrees(on.trim.controls[k] - off.trim.controls[k]))
+                for k in ("theta0", "theta1c", "theta1s"))  # fmt: skip
+        print(f"| {name}, mu = {mu} | on - off | largest {d:.3f} deg | | | ratio "
+              f"{on.wall_time_s / off.wall_time_s:.2f} |")  # fmt: skip
+    # The cost of a sweep: 30 sweeps of the baseline wake at mu = 0.15, best of three.
+    off = trims[("bo105-baseline", 0.15, False)]
+    cost = {}
+    for shed in (False, True):
+        st = dataclasses.replace(off.wake.settings, near_wake=NearWake(shed=shed), max_iter=30,
+                                 tol=1e-12, average_sweeps=0, stall_sweeps=0)  # fmt: skip
+        smp = sample_blade(off.trim, off.wake.psi.size, st)
+        cost[shed] = min(solve_free_wake(smp, st, initial=off.wake).wall_time_s
+                         for _ in range(3))  # fmt: skip
+    print(
+        f"\n30 wake sweeps, bo105-baseline mu = 0.15: {cost[False]:.2f} s without shed, "
+        f"{cost[True]:.2f} s with (ratio {cost[True] / cost[False]:.2f})"
+    )
+
+
+def _pitt_peters(linear) -> np.ndarray:
+    """Pitt-Peters' ``L`` at the linear trim's inflow."""
+    op = linear.operating_point()
+    _, pp = PittPeters().matrices(float(op.advance_ratio), float(np.real(op.uniform_inflow)),
+                                  float(np.real(op.lambda_i)))  # fmt: skip
+    return pp
+
+
 def main():
-    """Print the table."""
+    """Print the table (``--shed``: the tables without and with the shed wake)."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--shed", action="store_true",
+                        help="compare the wake without and with shed segments")  # fmt: skip
+    if parser.parse_args().shed:
+        _shed_tables()
+        return
     print(f"{os.cpu_count()} CPUs; L rows l_0, l_1c, l_1s; columns C_T, C_c, C_s\n")
     print("| case | free wake L | Pitt-Peters L | L_00 free wake / Pitt-Peters |")
     print("|---|---|---|---|")

@@ -449,9 +449,10 @@ def identify_inflow_gains(trim_result: TrimResult, wake: FreeWakeSolution, epsil
     ``U_T = Omega r + mu Omega R sin psi``, as ``[C_T, C_c, C_s]``.  Central differences of
     the three pairs give ``L = dl / dF``; Pitt-Peters' ``L`` is the actuator disk's.
 
-    A diagnostic, not (yet) an inflow model for stability: the wake carries no shed
-    vorticity, so its response to circulation that varies around the azimuth lacks the
-    shed wake's part (docs/freewake.md, "The wake's inflow gains").
+    A diagnostic, not (yet) an inflow model for stability: the default wake carries no
+    shed vorticity, so its response to circulation that varies around the azimuth lacks
+    the shed wake's part (docs/freewake.md, "The wake's inflow gains"); with
+    ``NearWake(shed=True)`` the near-wake ages carry it ("With shed vorticity").
 
     Parameters
     ----------
