@@ -54,17 +54,18 @@ def _peak(sample):
     return out[np.argmax(np.abs(gp[:, out]), axis=1)]
 
 
-def _lattice(sample, sol, i):
+def _lattice(sample, sol, i, tip=None):
     """Segments (start, end, strength) of the reference blade's near wake at time i.
 
     Written from the definition: bound vortices ``Gamma_e``; trailed lines at the edges
     inboard of the peak, ``Gamma_{e-1} - Gamma_e`` averaged over the two releases of each
     segment; the tip vortex, ``Gamma_max`` averaged likewise, over the near-wake ages and
     one more segment; the shed segments of ``sol.shed`` joining adjacent edges at each
-    age, the outermost one ending on the tip-vortex marker.
+    age, the outermost one ending on the tip-vortex marker (``tip``, (n, ages, 3): the
+    tip-vortex markers, default the free ones ``sol.geometry``).
     """
     n, E = sample.gamma_panels.shape
-    near, P = sol.near[i], sol.geometry[i]
+    near, P = sol.near[i], (sol.geometry if tip is None else tip)[i]
     K = near.shape[0] - 1
     gp, peak = sample.gamma_panels, _peak(sample)
     starts, ends, g = [], [], []
@@ -126,19 +127,41 @@ def test_shed_lattice_conserves_vorticity_at_every_interior_node(forward_sample)
     assert worst < 1e-12 * scale, worst
 
 
-def test_shed_segments_are_what_the_lifting_line_sees(forward_sample):
+def _first_sweep_tip(sample, sol, ages):
+    """Tip-vortex markers of the first sweep, free then far (n, at least ages + 1, 3), m.
+
+    The initial helix continued by the far wake, which in the first sweep drifts at the
+    free stream plus the mean inflow (``_far_wake`` with the convection velocity).
+    """
+    P = sol.geometry
+    n, J = P.shape[0], P.shape[1] - 1
+    d, om, R = 2 * np.pi / n, sample.omega, sample.radius
+    v = om * R * np.array([sample.mu, 0.0, -sample.free_stream_inflow - sample.mean_inflow])
+    f = np.arange(1, ages + 1 - J)
+    far = P[(np.arange(n)[:, None] - f[None, :]) % n, -1] + (f * d / om)[None, :, None] * v
+    return np.concatenate([P, far], axis=1)
+
+
+@pytest.mark.parametrize("free_turns,age_deg", [(2.0, 60.0), (0.5, 360.0)])
+def test_shed_segments_are_what_the_lifting_line_sees(forward_sample, free_turns, age_deg):
     """The blade inflow with shed segments minus without: their Biot-Savart, written here.
 
     One sweep from the same initial geometry, so the difference is the shed rows of ages
     1 .. K of every blade (the row on the blade itself is a source for the markers only),
-    seen with at least the blade core.
+    seen with at least the blade core.  With the near wake longer than the free wake
+    (180 deg of free tip vortex, a 360 deg sheet) the outermost strip ends on the far
+    wake's markers.
     """
     smp, st = forward_sample
-    on = solve_free_wake(smp, dataclasses.replace(st, max_iter=1, relaxation=1e-12))
-    off = solve_free_wake(smp, dataclasses.replace(st, max_iter=1, relaxation=1e-12,
-                                                   near_wake=NearWake(age_deg=60.0)))  # fmt: skip
+    st = dataclasses.replace(st, free_turns=free_turns, max_iter=1, relaxation=1e-12)
+    on = solve_free_wake(
+        smp, dataclasses.replace(st, near_wake=NearWake(age_deg=age_deg, shed=True))
+    )
+    off = solve_free_wake(smp, dataclasses.replace(st, near_wake=NearWake(age_deg=age_deg)))
     n, E = smp.gamma_panels.shape
     K = on.near.shape[1] - 1
+    assert K == round(age_deg / 10) and (K < on.geometry.shape[1]) == (free_turns == 2.0)
+    tip = _first_sweep_tip(smp, on, K + 1)
     Nb, R, om = smp.n_blades, smp.radius, smp.omega
     rc = max(st.near_wake.core_radius_chord, st.blade_core_radius_chord) * smp.chord
     expected = np.zeros(on.blade_inflow.shape)
@@ -146,7 +169,7 @@ def test_shed_segments_are_what_the_lifting_line_sees(forward_sample):
         parts = []
         for b in range(Nb):
             s = (i + b * n // Nb) % n
-            a, z, g = _lattice(smp, on, s)
+            a, z, g = _lattice(smp, on, s, tip)
             parts.append((a[-(K + 1) * E :][E:], z[-(K + 1) * E :][E:], g[-(K + 1) * E :][E:]))
         a, z, g = (np.concatenate(p) for p in zip(*parts, strict=True))
         w = induced_velocity_reference(smp.nodes[i], a, z, g, np.full(g.size, rc), st.core)
