@@ -197,3 +197,12 @@ def test_axisymmetric_hover_sheds_nothing():
     scale = np.max(np.abs(sols[False].blade_inflow))
     assert np.max(np.abs(sols[True].blade_inflow - sols[False].blade_inflow)) < 1e-12 * scale
     assert np.max(np.abs(sols[True].geometry - sols[False].geometry)) < 1e-12 * lin.model.radius
+
+
+def test_a_shed_near_wake_longer_than_the_tip_vortex_is_refused(forward_sample):
+    """The outermost strip ends on the tip vortex: a longer near wake has nowhere to end."""
+    smp, st = forward_sample
+    st = dataclasses.replace(st, free_turns=0.5, far_wake=None,
+                             near_wake=NearWake(age_deg=360.0, shed=True))  # fmt: skip
+    with pytest.raises(ValueError, match="shed segments end on the tip vortex"):
+        solve_free_wake(smp, st)

@@ -71,7 +71,10 @@ class NearWake:
         Core radius of the trailed lines (and of the shed segments) / reference chord.
     shed : bool
         Add the shed (spanwise) segments of the near-wake lattice
-        (``rotorlab.aero.freewake.shed``); off by default.
+        (``rotorlab.aero.freewake.shed``); off by default.  The blade's own nearest shed
+        wake is also what an unsteady section theory's lift lag stands for (Wagner,
+        ``rotorlab.aero.unsteady``): with such sections it would count twice; the trimmed
+        model's sections are quasi-steady.
     """
 
     panels: int = 10
