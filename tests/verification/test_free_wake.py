@@ -319,10 +319,11 @@ def test_hover_wake_collective_gain_is_momentum_theorys_with_an_induced_power_fa
     assert dF[1, 0] == pytest.approx(0.0, abs=1e-12) and dF[2, 0] == pytest.approx(0.0, abs=1e-12)
 
 
-@pytest.mark.xfail(strict=True, reason="the wake carries no shed vorticity: its response to "
-                   "circulation varying as cos psi or sin psi is rotated by about 140 deg and "
-                   "a quarter of Pitt-Peters' in size (docs/freewake.md, 'The wake's inflow "
-                   "gains')")  # fmt: skip
+@pytest.mark.xfail(strict=True, reason="the default wake carries no shed vorticity: its "
+                   "response to circulation varying as cos psi or sin psi is rotated by about "
+                   "140 deg and a quarter of Pitt-Peters' in size; the opt-in 30-deg shed near "
+                   "wake (NearWake(shed=True)) does not cure it: docs/freewake.md, 'The wake's "
+                   "inflow gains'")  # fmt: skip
 def test_hover_wake_cyclic_gains_are_positive_like_pitt_peters(hover_gains):
     """More lift over a part of the disk means more downwash there: L_11, L_22 > 0.
 
