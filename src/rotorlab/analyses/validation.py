@@ -30,6 +30,11 @@ DATASETS = {
         "hart2-tip-deflections.csv",
         "HART II blade-tip elastic flap (100 z/R) and torsion (deg), cases BL, MN, MV",
     ),
+    "elliott-inflow": (
+        "elliott-inflow.csv",
+        "NASA model-rotor inflow over the disk by laser velocimetry (Elliott et al. 1988, "
+        "Hoad et al. 1989), mu = 0.15, 0.23, 0.35",
+    ),
     "hart2-vortex-positions": (
         "hart2-vortex-positions.csv",
         "HART II tip-vortex centres by PIV in planes of constant y (hub frame, m), "
@@ -294,3 +299,48 @@ def hart2_vortex_comparison(wake, case: str) -> dict:
             "all": stats(rows), "younger_than_one_revolution": stats(young),
             "units": {"x, z, dx, dz": "m (hub frame: x downstream, z up)",
                       "wake_age_deg": "deg"}}  # fmt: skip
+
+
+#: Test conditions of the Elliott et al. inflow cases (the data file's header):
+#: advance-ratio label -> (C_T, V m/s, disk tilt alpha deg, negative forward), with the
+#: rotor's tip speed (2113 rpm, R = 0.86 m).
+ELLIOTT_CASES = {"0.15": (0.0064, 28.50, -3.00), "0.23": (0.0064, 43.86, -3.04),
+                 "0.35": (0.0064, 66.75, -5.70)}  # fmt: skip
+ELLIOTT_TIP_SPEED = 2113 * 2 * math.pi / 60 * 0.86  # m/s
+
+
+def elliott_inflow_fit(case: str) -> dict:
+    """Fit the measured inflow of an Elliott et al. case; beside it momentum and linear models.
+
+    The measured inflow ratio (minus the transcribed velocity ratio, positive down) over
+    the disk (``r/R <= 1``) is fitted by ``l_0 + x (l_1c cos psi + l_1s sin psi)``; beside
+    it, at the case's ``mu = V cos(alpha) / (Omega R)`` and ``C_T``: the free stream's part
+    ``mu tan(-alpha)`` through the forward-tilted disk, momentum theory's ``lambda_i =
+    C_T / (2 sqrt(mu^2 + lambda^2))`` (``lambda`` the total) and ``k_x, k_y`` of the
+    linear models (``rotorlab.aero.inflow.LinearInflow``) at that inflow.
+    """
+    from ..aero.inflow import LinearInflow
+
+    if case not in ELLIOTT_CASES:
+        raise KeyError(f"no Elliott case {case!r}; cases: {', '.join(ELLIOTT_CASES)}")
+    col = read_dataset("elliott-inflow")["columns"]
+    pick = np.isclose(col["case"], float(case)) & (col["r_over_R"] <= 1.0) & (col["psi_deg"] < 360.0)
+    x, psi, lam = col["r_over_R"][pick], np.radians(col["psi_deg"][pick]), -col["mean"][pick]
+    a = np.stack([np.ones(x.size), x * np.cos(psi), x * np.sin(psi)], axis=1)
+    (l0, l1c, l1s), *_ = np.linalg.lstsq(a, lam, rcond=None)
+    ct, v, alpha = ELLIOTT_CASES[case]
+    mu = v * math.cos(math.radians(alpha)) / ELLIOTT_TIP_SPEED
+    free = mu * math.tan(math.radians(-alpha))
+    lam_total = free + math.sqrt(ct / 2)
+    for _ in range(100):  # momentum theory, fixed point
+        lam_i = ct / (2 * math.hypot(mu, lam_total))
+        lam_total = free + lam_i
+    models = {kind: dict(zip(("kx", "ky"), (float(k) for k in LinearInflow(kind).coefficients(
+        lam_total, mu)), strict=True)) for kind in ("drees", "pitt-peters", "coleman")}  # fmt: skip
+    fit = a @ np.array([l0, l1c, l1s])
+    return {"case": case, "points": int(pick.sum()), "advance_ratio": mu,
+            "free_stream_inflow": free, "momentum_lambda_i": lam_i,
+            "measured": {"l0": float(l0), "l1c": float(l1c), "l1s": float(l1s),
+                         "kx": float(l1c / l0), "ky": float(l1s / l0),
+                         "rms_about_fit": float(np.sqrt(np.mean((lam - fit) ** 2)))},
+            "models": models}  # fmt: skip
