@@ -67,15 +67,22 @@ def _cyclic_test(L: np.ndarray, pp: np.ndarray) -> str:
     return "passes" if ok else "fails"
 
 
-def _shed_tables():
-    """Gains and seed trims without and with the shed segments (``--shed``)."""
+def _start(header: str, columns: int):
+    """Print the table's head; return the clock and bo105-baseline's hover linear trim."""
     print(f"{os.cpu_count()} CPUs; L rows l_0, l_1c, l_1s; columns C_T, C_c, C_s\n")
-    print("| case | shed | free wake L | Pitt-Peters L | L_00 ratio | L_11 ratio | cyclic test |")
-    print("|---|---|---|---|---|---|---|")
+    print(header)
+    print("|---" * columns + "|")
     t0 = time.perf_counter()
     rotor = load_rotor("bo105-baseline")
     lin = trim(rotor, flight_condition(0.0, 0.0), WindTunnelTrim(thrust=25000.0),
                inflow=LinearInflow(), settings=TrimSettings(harmonics=4))  # fmt: skip
+    return t0, lin
+
+
+def _shed_tables():
+    """Gains and seed trims without and with the shed segments (``--shed``)."""
+    t0, lin = _start("| case | shed | free wake L | Pitt-Peters L | L_00 ratio | "
+                            "L_11 ratio | cyclic test |", 7)  # fmt: skip
 
     def row(label, shed, L, linear, hover):
         cells = _row(label, L, linear).split(" | ")
@@ -181,13 +188,7 @@ def main():
     if parser.parse_args().shed:
         _shed_tables()
         return
-    print(f"{os.cpu_count()} CPUs; L rows l_0, l_1c, l_1s; columns C_T, C_c, C_s\n")
-    print("| case | free wake L | Pitt-Peters L | L_00 free wake / Pitt-Peters |")
-    print("|---|---|---|---|")
-    t0 = time.perf_counter()
-    rotor = load_rotor("bo105-baseline")
-    lin = trim(rotor, flight_condition(0.0, 0.0), WindTunnelTrim(thrust=25000.0),
-               inflow=LinearInflow(), settings=TrimSettings(harmonics=4))  # fmt: skip
+    t0, lin = _start("| case | free wake L | Pitt-Peters L | L_00 free wake / Pitt-Peters |", 4)
     for label, near in (("hover, 30 deg sheet", NearWake()),
                         ("hover, 720 deg sheet", NearWake(age_deg=720))):  # fmt: skip
         st = FreeWakeSettings(near_wake=near)
