@@ -54,9 +54,10 @@ def finish(p, run, *, json_help: str = "print the result as JSON (units in the n
     p.set_defaults(func=run)
 
 
-def add_plot(p, writes: str) -> None:
+def add_plot(p, writes: str, default: str | None = None) -> None:
     """Add ``--plot DIR``: the folder (created) that receives ``writes``."""
-    p.add_argument("--plot", metavar="DIR", help=f"write {writes} into the folder DIR (created)")
+    p.add_argument("--plot", metavar="DIR", default=default,
+                   help=f"write {writes} into the folder DIR (created)")  # fmt: skip
 
 
 def add_n_modes(p, default: int, what: str = "modes to list") -> None:

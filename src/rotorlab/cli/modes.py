@@ -43,7 +43,7 @@ def register(sub) -> None:
                    help="number of rotor speeds (default 25)")  # fmt: skip
     o.add_n_modes(p, 8, "modes to track")
     o.add_structure_options(p)
-    o.add_plot(p, "fan.png (default: the current folder)")
+    o.add_plot(p, "fan.png (default: the current folder)", default=".")
     o.moved(p, "-o", "--plot DIR (it writes DIR/fan.png)")
     o.moved(p, "--output", "--plot DIR (it writes DIR/fan.png)")
     o.finish(p, run_fanplot,
@@ -100,7 +100,6 @@ def run_fanplot(args) -> int:
         o.fail(f"--max-fraction: got {args.max_fraction:g}; allowed: (0, 3]")
     if args.points < 2:
         o.fail(f"--points: got {args.points}; allowed: an integer >= 2")
-    args.plot = "." if args.plot is None else args.plot
     folder = o.plot_folder(args)
     rotor = load_rotor(args.rotor, allow_outside=args.allow_outside_paths)
 

@@ -57,17 +57,21 @@ def register(sub) -> None:
     o.finish(p, run, json_help="print the summary as JSON")
 
 
-def best_line(i: int, r: dict) -> str:
-    """Return the line of the ``i``-th best design, with only the metrics the case has."""
+def _design(r: dict) -> str:
+    """Return a design's parameters and the metrics it has, as one readable line."""
     m = r["metrics"]
     params = ", ".join(f"{k} = {v:.4g}" if isinstance(v, float) else f"{k} = {v}"
                        for k, v in r["params"].items())  # fmt: skip
     if "claims_misfit" in m:
-        return (f"  best {i}: {params}  {m['claims_agreeing']} of {m['claims_measured']} "
+        return (f"{params}  {m['claims_agreeing']} of {m['claims_measured']} "
                 f"seed claims agree, joint misfit {m['claims_misfit']:.2f}")  # fmt: skip
     parts = [fmt.format(m[k]) for k, fmt in _SHOWN if isinstance(m.get(k), int | float)]
-    return f"  best {i}: {params}:  " + ", ".join(parts)
+    return f"{params}:  " + ", ".join(parts)
 
+
+def best_line(i: int, r: dict) -> str:
+    """Return the line of the ``i``-th best design, with only the metrics the case has."""
+    return f"  best {i}: {_design(r)}"
 
 def run(args) -> int:
     """Run ``rotorlab sweep`` (a ``SweepError`` is exit 2)."""
@@ -150,7 +154,7 @@ def _sweep(args) -> int:
         if "optimum" in summary:
             opt = summary["optimum"]
             print(f"  optimum ({opt['evaluations']} evaluations, feasible {opt['feasible']}): "
-                  + best_line(0, opt).split(": ", 1)[1])  # fmt: skip
+                  + _design(opt))  # fmt: skip
     if summary["total"] and summary["failed"] == summary["total"]:
         # every case failed: the status says so (their errors are in the store)
         print(f"error: all {summary['total']} cases failed (their errors are in {store}, "
