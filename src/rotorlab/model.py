@@ -31,10 +31,14 @@ from .aero.airfoils import airfoil_model
 from .aero.greenberg import QuasiSteadyGreenberg, section_load_derivatives, section_loads
 from .aero.inflow import ConstantInflow, LinearInflow, TabulatedInflow, UniformInflow
 from .aero.tiploss import EffectiveRadius, PrandtlTipLoss
+from .aero.unsteady import IndicialGreenberg, angle_offset, lag_rates, normal_velocity
 from .definition import RotorDefinition
+from .lag_states import LagStateLayout, lag_state_layout
 from .operating_point import OperatingPoint
 from .structure.beam import BeamModel, StructureSettings, build_beam
-from .structure.linearize import Dual, nodal_jacobians
+from .structure.linearize import Dual, dual_derivatives, nodal_jacobians
+
+_U_FLOOR = 1e-3  # m/s, as section_loads's: U never vanishes
 
 
 @dataclass(frozen=True)
@@ -48,8 +52,10 @@ class AeroSettings:
 
     Attributes
     ----------
-    section : QuasiSteadyGreenberg
-        Section theory.
+    section : QuasiSteadyGreenberg or IndicialGreenberg
+        Section theory: quasi-steady (the seed's), or with the circulatory lift lagged by
+        indicial states (``rotorlab.aero.unsteady``), which the blade then carries as
+        first-order unknowns (``RotorModel.n_states``).
     tip_loss : EffectiveRadius, PrandtlTipLoss or None
         Tip-loss model (default ``EffectiveRadius(0.97)``).
     compressibility : PrandtlGlauert or None
@@ -58,7 +64,7 @@ class AeroSettings:
         where the incompressible lift slope is 40 % low.  ``None`` switches it off.
     """
 
-    section: QuasiSteadyGreenberg = QuasiSteadyGreenberg()
+    section: QuasiSteadyGreenberg | IndicialGreenberg = QuasiSteadyGreenberg()
     tip_loss: EffectiveRadius | PrandtlTipLoss | None = EffectiveRadius(0.97)
     compressibility: PrandtlGlauert | None = PrandtlGlauert()
 
@@ -116,6 +122,34 @@ class RotorModel:
         for name in sorted(set(names)):
             mask = np.array([names[i] == name for i in idx])
             self._airfoils.append((mask, airfoil_model(rotor.airfoils[name], compressible)))
+        sec = self.aero.section
+        #: Layout of the aerodynamic lag states (``None``: quasi-steady, no states).
+        self.lag: LagStateLayout | None = (
+            lag_state_layout(sec.n_terms, r, self.aero_weight, sec.spanwise_terms)
+            if isinstance(sec, IndicialGreenberg)
+            else None
+        )
+
+    @property
+    def n_states(self) -> int:
+        """Unknowns per blade: the modal coordinates, then the aerodynamic lag states."""
+        return self.beam.n_dof + (0 if self.lag is None else self.lag.size)
+
+    @property
+    def first_order(self) -> np.ndarray:
+        """(n_states,) bool: the unknowns whose equations are first order (lag states)."""
+        out = np.zeros(self.n_states, bool)
+        out[self.beam.n_dof :] = True
+        return out
+
+    def _split(self, x):
+        """``(q, X)``: modal coordinates and lag states of a blade state ``x`` (..., n_states)."""
+        n = self.beam.n_dof
+        return x[..., :n], x[..., n:]
+
+    def _nodal_lag(self, x):
+        """Nodal lag states (tuple of arrays, ``None`` without them) of a full state ``x``."""
+        return None if self.lag is None else self.lag.nodal(x[..., self.beam.n_dof :])
 
     # --- operating point ----------------------------------------------------------------
     def pitch(self, psi, op):
@@ -161,32 +195,56 @@ class RotorModel:
 
         Returns ``(..., 2)``: ``int F_z dr`` (N) and ``int r F_z dr`` (N m, about the shaft).
         """
-        z = self.beam._kinematics(q, qd, qdd)
-        return self._disk_density(z, psi, op).sum(axis=-2)
+        lag = self._nodal_lag(q)
+        z = self.beam._kinematics(*(self._split(a)[0] for a in (q, qd, qdd)))
+        return self._disk_density(z, psi, op, lag=lag).sum(axis=-2)
 
-    def _disk_density(self, z, psi, op, airloads=None):
+    def _disk_density(self, z, psi, op, airloads=None, lag=None):
         ang, angd, angdd = self.beam.total_pitch(z, self.pitch(psi, op))
         if airloads is None:
-            _, fz, _ = self.airloads(z, ang, angd, angdd, psi, op)
+            _, fz, _ = self.airloads(z, ang, angd, angdd, psi, op, lag)
         else:
-            _, fz, _ = airloads(z, ang, angd, angdd)
+            _, fz, _ = airloads(z, ang, angd, angdd, lag)
         w = fz * self.aero_weight
         return np.stack([w, w * self.beam.r], axis=-1)
 
     def disk_airload_jacobians(self, q, qd, qdd, psi, op):
         """``d(disk_airloads)/dx`` for x in q, qd, qdd: (..., 2, n_dof) each, exact."""
+        if self.lag is not None:
+            raise NotImplementedError("disk airload Jacobians with aerodynamic lag states")
         z, dz = self.beam._linearization_inputs(q, qd, qdd)
         air = self._linear_airloads(z, self.pitch(psi, op), psi, op)
         return nodal_jacobians(lambda zz: self._disk_density(zz, psi, op, air), z, dz)
 
     # --- section loads ------------------------------------------------------------------
-    def airloads(self, z, ang, angd, angdd, psi, op):
-        """Section loads ``(F_y, F_z, M)`` per unit span (N/m, N m/m) at every node."""
+    def airloads(self, z, ang, angd, angdd, psi, op, lag=None):
+        """Section loads ``(F_y, F_z, M)`` per unit span (N/m, N m/m) at every node.
+
+        ``lag``: the nodal lag states of ``IndicialGreenberg`` (:meth:`_nodal_lag`).
+        """
         lam, lam_rate = self.inflow_ratio(psi, op)
         ut, up, ut_dot, up_dot = self._velocities(z, psi, op, lam, lam_rate)
-        return self._section_loads(
-            (ut, up, ut_dot, up_dot, ang, angd, angdd), self._lift_factor(lam)
-        )
+        inputs = (ut, up, ut_dot, up_dot, ang, angd, angdd)
+        if lag is not None:
+            inputs = (*inputs, self._angle_offset(lag, ut, up, ang, angd))
+        return self._section_loads(inputs, self._lift_factor(lam))
+
+    def _angle_offset(self, lag, ut, up, ang, angd):
+        """Indicial ``Delta alpha`` (rad) at every node, zero off the aerodynamic span."""
+        b = 0.5 * self.chord
+        u = np.sqrt(ut * ut + up * up + _U_FLOOR * _U_FLOOR)
+        w = normal_velocity(ut, up, ang, angd, b)
+        return angle_offset(self.aero.section, lag, w, u) * self.lag.mask
+
+    def _lag_rates(self, z, pitch, psi, op, lag):
+        """``g_i = dx_i/dt`` (tuple of nodal arrays, m/s^2) of the lag states ``lag``."""
+        lam, lam_rate = self.inflow_ratio(psi, op)
+        ang, angd, _ = self.beam.total_pitch(z, pitch)
+        ut, up, _, _ = self._velocities(z, psi, op, lam, lam_rate)
+        b = 0.5 * self.chord
+        u = np.sqrt(ut * ut + up * up + _U_FLOOR * _U_FLOOR)
+        w = normal_velocity(ut, up, ang, angd, b)
+        return lag_rates(self.aero.section, lag, w, u, b, self.sound_speed)
 
     def _lift_factor(self, lam):
         tl = self.aero.tip_loss
@@ -218,15 +276,16 @@ class RotorModel:
         if cached is not None and _same(cached[0], key, cached[1], (*inputs, factor)):
             return tuple(v.copy() for v in cached[2])
         loads = section_loads(
-            *inputs, self.chord, self.rho, self.sound_speed, self._coefficients,
+            *inputs[:7], self.chord, self.rho, self.sound_speed, self._coefficients,
             lift_factor=factor, model=self.aero.section,
+            alpha_offset=inputs[7] if len(inputs) > 7 else None,
         )  # fmt: skip
         if real:
             kept = tuple(np.array(v) for v in loads)
             self._section_loads_cache = (key, tuple(np.array(v) for v in (*inputs, factor)), kept)
         return loads
 
-    def _linear_airloads(self, z, pitch, psi, op):
+    def _linear_airloads(self, z, pitch, psi, op, lag=None):
         """:meth:`airloads` linearized at the real state ``z``, for the nodal Jacobians.
 
         The section loads depend on the nodal kinematics only through the seven section
@@ -241,11 +300,17 @@ class RotorModel:
         derivatives, or the ``i Im s_j`` of a complex step): the first-order terms of the
         full section loads, to round-off, without evaluating them again.  ``None`` where
         the operating point is complex (its derivatives are not in ``dL/ds``).
+
+        With lag states (``lag``, real) the indicial angle offset is an eighth input,
+        and the returned function takes the (possibly perturbed) lag states as a fifth
+        argument (``None``: those of the linearization).
         """
         lam, lam_rate = self.inflow_ratio(psi, op)
         ang, angd, angdd = self.beam.total_pitch(z, pitch)
         ut, up, ut_dot, up_dot = self._velocities(z, psi, op, lam, lam_rate)
         base = (ut, up, ut_dot, up_dot, ang, angd, angdd)
+        if lag is not None:
+            base = (*base, self._angle_offset(lag, ut, up, ang, angd))
         if any(np.iscomplexobj(v) for v in (*base, lam, lam_rate)):
             return None
         factor = self._lift_factor(lam)
@@ -257,8 +322,12 @@ class RotorModel:
             loads0, slopes = self._section_tangent(base, factor)
             self._linear_airloads_cache = (key, (*base, factor), (loads0, slopes))
 
-        def airloads(zz, ang, angd, angdd, psi=psi, op=op):
-            s = (*self._velocities(zz, psi, op, lam, lam_rate), ang, angd, angdd)
+        def airloads(zz, ang, angd, angdd, lag_now=None, psi=psi, op=op):
+            vel = self._velocities(zz, psi, op, lam, lam_rate)
+            s = (*vel, ang, angd, angdd)
+            if lag is not None:
+                lag_now = lag if lag_now is None else lag_now
+                s = (*s, self._angle_offset(lag_now, vel[0], vel[1], ang, angd))
             out = list(loads0)
             for j, sj in enumerate(s):
                 if isinstance(sj, Dual) or np.iscomplexobj(sj):
@@ -271,8 +340,9 @@ class RotorModel:
     def _section_tangent(self, base, factor):
         """Section loads at real inputs ``base`` and ``d(F_y, F_z, M)/ds_j`` (7 each)."""
         return section_load_derivatives(
-            *base, self.chord, self.rho, self.sound_speed, self._coefficients,
+            *base[:7], self.chord, self.rho, self.sound_speed, self._coefficients,
             lift_factor=factor, model=self.aero.section,
+            alpha_offset=base[7] if len(base) > 7 else None,
         )  # fmt: skip
 
     def blade_airloads(self, q, qd, qdd, psi, op):
@@ -281,9 +351,10 @@ class RotorModel:
         The airloads of :meth:`airloads` at the total pitch of the deformed blade, for
         modal states ``q, q_dot, q_ddot`` at azimuths ``psi``.
         """
-        z = self.beam._kinematics(q, qd, qdd)
+        lag = self._nodal_lag(q)
+        z = self.beam._kinematics(*(self._split(a)[0] for a in (q, qd, qdd)))
         ang = self.beam.total_pitch(z, self.pitch(psi, op))
-        return z, self.airloads(z, *ang, psi, op)
+        return z, self.airloads(z, *ang, psi, op, lag)
 
     def section_velocities(self, z, psi, op):
         """``U_T, U_P`` (m/s) and their time derivatives at every node (module docstring)."""
@@ -307,32 +378,109 @@ class RotorModel:
         )
         return ut, up, ut_dot, up_dot
 
-    def _loads(self, psi, op, airloads=None):
+    def _loads(self, psi, op, airloads=None, lag=None):
         w = self.aero_weight
 
         def loads(z, ang, angd, angdd):
             if airloads is None:
-                fy, fz, m = self.airloads(z, ang, angd, angdd, psi, op)
+                fy, fz, m = self.airloads(z, ang, angd, angdd, psi, op, lag)
             else:
-                fy, fz, m = airloads(z, ang, angd, angdd)
+                fy, fz, m = airloads(z, ang, angd, angdd, lag)
             return {"f_v": fy * w, "f_w": fz * w, "f_p": m * w}
 
         return loads
 
     # --- residual and linearization ---------------------------------------------------
     def residual(self, q, qd, qdd, psi, op):
-        """Blade residual at azimuths ``psi`` (..., n_dof)."""
+        """Blade residual at azimuths ``psi`` (..., n_states).
+
+        ``q, qd, qdd`` are full blade states (:attr:`n_states`).  With lag states
+        ``X`` (:mod:`rotorlab.lag_states`) their rows ``dX/dt - Psi g(q, q_dot, X)``
+        (m/s^2) follow the modal ones.
+        """
         th = self.pitch(psi, op)
-        return self.beam.residual(q, qd, qdd, *th, loads=self._loads(psi, op))
+        if self.lag is None:
+            return self.beam.residual(q, qd, qdd, *th, loads=self._loads(psi, op))
+        (qs, X), (qsd, Xd), qsdd = self._split(q), self._split(qd), self._split(qdd)[0]
+        lag = self.lag.nodal(X)
+        blade = self.beam.residual(qs, qsd, qsdd, *th, loads=self._loads(psi, op, lag=lag))
+        z = self.beam._kinematics(qs, qsd, qsdd)
+        rows = Xd - self.lag.project(self._lag_rates(z, th, psi, op, lag))
+        return np.concatenate([blade, rows], axis=-1)
 
     def jacobians(self, q, qd, qdd, psi, op, wrt=("q", "qd", "qdd")):
         """``dR/dq, dR/dq_dot, dR/dq_ddot`` at azimuths ``psi`` (exact).
 
-        The airloads enter linearized at the state (:meth:`_linear_airloads`).
+        The airloads enter linearized at the state (:meth:`_linear_airloads`).  With lag
+        states the blocks they add come from the same forward-mode derivatives: of the
+        nodal forces with respect to the nodal lag states, and of the lag rates with
+        respect to the nodal kinematics.
         """
         th = self.pitch(psi, op)
-        air = self._linear_airloads(self.beam._linearization_inputs(q, qd, qdd)[0], th, psi, op)
-        return self.beam.jacobians(q, qd, qdd, *th, loads=self._loads(psi, op, air), wrt=wrt)
+        if self.lag is None:
+            air = self._linear_airloads(
+                self.beam._linearization_inputs(q, qd, qdd)[0], th, psi, op
+            )
+            return self.beam.jacobians(q, qd, qdd, *th, loads=self._loads(psi, op, air), wrt=wrt)
+        return self._lag_jacobians(q, qd, qdd, psi, op, th, wrt)
+
+    def _lag_jacobians(self, x, xd, xdd, psi, op, th, wrt):
+        """:meth:`jacobians` of the blade with lag states: (..., n_states, n_states) each."""
+        beam, lay = self.beam, self.lag
+        n, ns, P = beam.n_dof, self.n_states, lay.per_term
+        (q, X), qd, qdd = self._split(x), self._split(xd)[0], self._split(xdd)[0]
+        lag = lay.nodal(X)
+        z, dz = beam._linearization_inputs(q, qd, qdd)
+        air = self._linear_airloads(z, th, psi, op, lag)
+        blade = beam.jacobians(q, qd, qdd, *th, loads=self._loads(psi, op, air, lag), wrt=wrt)
+        batch = next(iter(blade.values())).shape[:-2]
+        out = {k: np.zeros((*batch, ns, ns)) for k in wrt}
+        for k in wrt:
+            out[k][..., :n, :n] = blade[k]
+        names = [f"lag{i}" for i in range(lay.n_terms)]
+        if "q" in wrt:
+            # modal rows: d(nodal forces)/d(nodal lag states), through the test functions
+            forces = dual_derivatives(
+                lambda lz: beam._nodal_forces(
+                    z, th, self.omega, self._loads(psi, op, air, tuple(lz[m] for m in names))
+                ),
+                dict(zip(names, lag, strict=True)),
+                names,
+            )
+            for i, name in enumerate(names):
+                for rows, terms in beam._output_rows:
+                    H = 0.0
+                    for a, basis in terms:
+                        f = forces[a]
+                        if isinstance(f, Dual) and name in f.d:
+                            H = H + basis * f.derivative(name)[..., None, :]
+                    if not isinstance(H, float):
+                        out["q"][..., rows, n + i * P : n + (i + 1) * P] += H @ lay.phi
+        # lag rows: -Psi dg/dz dz/dx, and -Psi dg/dX = Psi diag(U e_i / b) Phi
+        inputs = sorted({b for k in wrt if k in dz for b in dz[k]})
+        g = dual_derivatives(lambda zz: self._lag_rates(zz, th, psi, op, lag), z, inputs)
+        for i, gi in enumerate(g):
+            r0 = n + i * P
+            for k in wrt:
+                if not isinstance(gi, Dual):
+                    continue
+                for b, e in dz[k].items():
+                    if b in gi.d:
+                        weighted = lay.psi * gi.derivative(b)[..., None, :]
+                        out[k][..., r0 : r0 + P, :n] -= weighted @ np.swapaxes(e, -1, -2)
+        if "q" in wrt or "qd" in wrt:
+            lam, lam_rate = self.inflow_ratio(psi, op)
+            ut, up, _, _ = self._velocities(z, psi, op, lam, lam_rate)
+            u = np.sqrt(ut * ut + up * up + _U_FLOOR * _U_FLOOR)
+            e = self.aero.section.exponents(u / self.sound_speed)
+            for i in range(lay.n_terms):
+                r0 = n + i * P
+                if "q" in wrt:
+                    coef = (u / (0.5 * self.chord)) * e[i]
+                    out["q"][..., r0 : r0 + P, r0 : r0 + P] += (lay.psi * coef[..., None, :]) @ lay.phi
+                if "qd" in wrt:
+                    out["qd"][..., r0 : r0 + P, r0 : r0 + P] += np.eye(P)
+        return out
 
     def periodic_response(
         self, op, harmonics: int = 8, n_points: int | None = None, tol: float = 1e-9
@@ -358,7 +506,7 @@ class RotorModel:
             lambda x, xd, xdd, p: self.jacobians(x, xd, xdd, psi, op),
             basis,
             self.omega,
-            self.beam.n_dof,
+            self.n_states,
             tol=tol,
         )
 
@@ -366,13 +514,35 @@ class RotorModel:
         """``q_ddot`` from ``R(q, q_dot, q_ddot) = 0`` at time ``t`` (psi = Omega t).
 
         The residual is affine in ``q_ddot``, so ``q_ddot = -M^-1 R(q, q_dot, 0)`` with
-        ``M = dR/dq_ddot`` exactly.
+        ``M = dR/dq_ddot`` exactly.  Quasi-steady aerodynamics only (no lag states):
+        :meth:`state_rate` marches both.
         """
+        if self.lag is not None:
+            raise ValueError("the blade carries aerodynamic lag states: use state_rate")
         psi = np.full(np.shape(q)[:-1], self.omega * t)
         zero = np.zeros_like(q)
         r0 = self.residual(q, qd, zero, psi, op)
         mass = self.jacobians(q, qd, zero, psi, op, wrt=("qdd",))["qdd"]
         return -np.linalg.solve(mass, r0[..., None])[..., 0]
+
+    def state_rate(self, t, y, op):
+        """``dy/dt`` of the first-order blade state ``y = [q, q_dot, X]`` at time ``t``.
+
+        The residual is affine in the highest derivatives ``[q_ddot, X_dot]``, whose matrix
+        ``E = [dR/dq_ddot, dR/dX_dot]`` (:func:`rotorlab.solvers.eigen.state_matrices`)
+        is taken exactly; without lag states this is :meth:`acceleration`.
+        """
+        n, ns = self.beam.n_dof, self.n_states
+        q, qd, X = y[..., :n], y[..., n : 2 * n], y[..., 2 * n :]
+        psi = np.full(np.shape(y)[:-1], self.omega * t)
+        x = np.concatenate([q, X], axis=-1)
+        xd = np.concatenate([qd, np.zeros_like(X)], axis=-1)
+        zero = np.zeros(np.shape(x))
+        r0 = self.residual(x, xd, zero, psi, op)
+        J = self.jacobians(x, xd, zero, psi, op, wrt=("qd", "qdd"))
+        E = np.concatenate([J["qdd"][..., :, :n], J["qd"][..., :, n:ns]], axis=-1)
+        high = -np.linalg.solve(E, r0[..., None])[..., 0]
+        return np.concatenate([qd, high], axis=-1)
 
     # --- loads by force summation -------------------------------------------------------
     def root_loads(self, q, qd, qdd, psi, op):
@@ -385,8 +555,9 @@ class RotorModel:
             along the radial, lead and vertical (shaft) directions of the rotating frame,
             and moment (N m) about the root point (clamp or hinge).
         """
-        z = self.beam._kinematics(q, qd, qdd)
-        return self._load_density(z, psi, op).sum(axis=-2)
+        lag = self._nodal_lag(q)
+        z = self.beam._kinematics(*(self._split(a)[0] for a in (q, qd, qdd)))
+        return self._load_density(z, psi, op, lag=lag).sum(axis=-2)
 
     def root_load_jacobians(self, q, qd, qdd, psi, op, wrt=("q", "qd", "qdd")):
         """``d(root loads)/dx`` for x in ``wrt``: (..., 6, n_dof) each, exact.
@@ -394,13 +565,38 @@ class RotorModel:
         Same construction as the residual's linearization: forward-mode derivatives
         (:class:`~rotorlab.structure.linearize.Dual`) of the pointwise load densities
         with respect to each nodal kinematic quantity, the airloads linearized once
-        (:meth:`_linear_airloads`), assembled through the shape functions.
+        (:meth:`_linear_airloads`), assembled through the shape functions; with lag states
+        their columns come from the derivatives with respect to the nodal lag states.
         """
-        z, dz = self.beam._linearization_inputs(q, qd, qdd)
-        air = self._linear_airloads(z, self.pitch(psi, op), psi, op)
-        return nodal_jacobians(lambda zz: self._load_density(zz, psi, op, air), z, dz, wrt)
+        if self.lag is None:
+            z, dz = self.beam._linearization_inputs(q, qd, qdd)
+            air = self._linear_airloads(z, self.pitch(psi, op), psi, op)
+            return nodal_jacobians(lambda zz: self._load_density(zz, psi, op, air), z, dz, wrt)
+        lay, n = self.lag, self.beam.n_dof
+        lag = self._nodal_lag(q)
+        z, dz = self.beam._linearization_inputs(*(self._split(a)[0] for a in (q, qd, qdd)))
+        air = self._linear_airloads(z, self.pitch(psi, op), psi, op, lag)
+        modal = nodal_jacobians(lambda zz: self._load_density(zz, psi, op, air, lag), z, dz, wrt)
+        out = {}
+        for k in wrt:
+            extra = np.zeros((*np.shape(modal[k])[:-1], lay.size))
+            out[k] = np.concatenate([np.broadcast_to(modal[k], (*extra.shape[:-1], n)), extra],
+                                    axis=-1)  # fmt: skip
+        if "q" in wrt:
+            names = [f"lag{i}" for i in range(lay.n_terms)]
+            dens = dual_derivatives(
+                lambda lz: self._load_density(z, psi, op, air, tuple(lz[m] for m in names)),
+                dict(zip(names, lag, strict=True)),
+                names,
+            )
+            P = lay.per_term
+            for i, name in enumerate(names):
+                if isinstance(dens, Dual) and name in dens.d:
+                    d = np.swapaxes(dens.derivative(name), -1, -2)  # (..., 6, nodes)
+                    out["q"][..., n + i * P : n + (i + 1) * P] += d @ lay.phi
+        return out
 
-    def _load_density(self, z, psi, op, airloads=None):
+    def _load_density(self, z, psi, op, airloads=None, lag=None):
         """Per-node aerodynamic + D'Alembert loads and their moments about the root (..., nodes, 6).
 
         The inertial forces are the beam's own densities (``BeamModel.inertial_loads``, at
@@ -413,9 +609,9 @@ class RotorModel:
         beta = b.precone
         ang, angd, angdd = b.total_pitch(z, self.pitch(psi, op))
         if airloads is None:
-            fy, fz, ma = self.airloads(z, ang, angd, angdd, psi, op)
+            fy, fz, ma = self.airloads(z, ang, angd, angdd, psi, op, lag)
         else:
-            fy, fz, ma = airloads(z, ang, angd, angdd)
+            fy, fz, ma = airloads(z, ang, angd, angdd, lag)
         wa = self.aero_weight
         inertial = b.inertial_loads(z, ang, angd, angdd, om)
         mw = f["mass_w"]

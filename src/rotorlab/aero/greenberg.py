@@ -69,7 +69,7 @@ def inflow_angle(ut, up, u):
 
 def section_loads(
     ut, up, ut_dot, up_dot, theta, theta_dot, theta_ddot, chord, rho, sound_speed, coefficients,
-    lift_factor=1.0, model=QuasiSteadyGreenberg(), u_floor=1e-3,
+    lift_factor=1.0, model=QuasiSteadyGreenberg(), u_floor=1e-3, alpha_offset=None,
 ):  # fmt: skip
     """Section loads per unit span (N/m, N m/m).
 
@@ -91,6 +91,9 @@ def section_loads(
         Tip-loss factor on the lift (1: none).
     u_floor : float
         Velocity (m/s) added in quadrature so that ``U`` never vanishes.
+    alpha_offset : array, optional
+        Added to the angle of attack of the circulatory loads (rad): the indicial lag of
+        ``IndicialGreenberg`` (``rotorlab.aero.unsteady``).
 
     Returns
     -------
@@ -101,6 +104,8 @@ def section_loads(
     b = 0.5 * chord
     phi = inflow_angle(ut, up, u)
     alpha = theta - phi + (b * theta_dot / u if model.pitch_rate_downwash else 0.0)
+    if alpha_offset is not None:
+        alpha = alpha + alpha_offset
     cl, cd, cm = coefficients(alpha, u / sound_speed)
     *_, f_y, f_z, m = _circulatory(u, ut, up, cl, cd, cm, chord, rho, lift_factor)
     if model.noncirculatory:
@@ -133,11 +138,12 @@ def _apparent_mass(ut, up_dot, ut_dot, theta, theta_dot, theta_ddot, b, rho):
 
 def section_load_derivatives(
     ut, up, ut_dot, up_dot, theta, theta_dot, theta_ddot, chord, rho, sound_speed, coefficients,
-    lift_factor=1.0, model=QuasiSteadyGreenberg(), u_floor=1e-3, h=1e-30,
+    lift_factor=1.0, model=QuasiSteadyGreenberg(), u_floor=1e-3, alpha_offset=None, h=1e-30,
 ):  # fmt: skip
     """:func:`section_loads` at real inputs and their derivatives with respect to them.
 
-    Same arguments as :func:`section_loads`, all real.  The chain rule through ``U``,
+    Same arguments as :func:`section_loads`, all real; with ``alpha_offset`` given it is
+    an eighth input ``s_8``.  The chain rule through ``U``,
     the half-angle inflow angle, ``alpha`` and ``M`` is written out here; the airfoil
     coefficients' own derivatives in ``alpha`` and ``M`` are taken by complex step
     (step ``h``), so ``coefficients`` must be complex-safe.
@@ -146,9 +152,9 @@ def section_load_derivatives(
     -------
     loads : tuple of 3 arrays
         ``(f_y, f_z, m)`` as :func:`section_loads` returns them.
-    slopes : tuple of 3 lists of 7 arrays
+    slopes : tuple of 3 lists of 7 (8) arrays
         ``slopes[k][j] = d loads[k] / d s_j`` for ``s = (ut, up, ut_dot, up_dot, theta,
-        theta_dot, theta_ddot)``.
+        theta_dot, theta_ddot[, alpha_offset])``.
     """
     shape = np.broadcast_shapes(*(np.shape(v) for v in (ut, up, ut_dot, up_dot, theta,
                                                           theta_dot, theta_ddot, chord)))  # fmt: skip
@@ -171,6 +177,10 @@ def section_load_derivatives(
         a_ut = a_ut - b * theta_dot * u_ut / (u * u)
         a_up = a_up - b * theta_dot * u_up / (u * u)
         a_thd = b / u + zero
+    n_in = 7
+    if alpha_offset is not None:
+        alpha = alpha + alpha_offset
+        n_in = 8
     mach = u / sound_speed
     c0, c_a, c_m = [], [], []
     for c_alpha, c_mach in zip(coefficients(alpha + 1j * h, mach), coefficients(alpha, mach + 1j * h),
@@ -180,13 +190,13 @@ def section_load_derivatives(
         c_m.append(np.imag(c_mach) / h)
     cl, cd, cm = c0
     # d/ds_j of u, alpha, ut, up (j = ut, up, ut_dot, up_dot, theta, theta_dot, theta_ddot)
-    du = [u_ut, u_up, zero, zero, zero, zero, zero]
-    da = [a_ut, a_up, zero, zero, a_th, a_thd, zero]
-    dut = [1.0 + zero, zero, zero, zero, zero, zero, zero]
-    dup = [zero, 1.0 + zero, zero, zero, zero, zero, zero]
+    du = [u_ut, u_up, zero, zero, zero, zero, zero, zero]
+    da = [a_ut, a_up, zero, zero, a_th, a_thd, zero, 1.0 + zero]
+    dut = [1.0 + zero, zero, zero, zero, zero, zero, zero, zero]
+    dup = [zero, 1.0 + zero, zero, zero, zero, zero, zero, zero]
     q, lift, drag, f_y, f_z, m = _circulatory(u, ut, up, cl, cd, cm, chord, rho, lift_factor)
     d_fy, d_fz, d_m = [], [], []
-    for j in range(7):
+    for j in range(n_in):
         q_j = rho * u * du[j] * chord
         dcl = c_a[0] * da[j] + c_m[0] * du[j] / sound_speed
         dcd = c_a[1] * da[j] + c_m[1] * du[j] / sound_speed

@@ -120,6 +120,100 @@ def pitch_plunge_lift(k, a_h=-0.5, model: WagnerIndicial | None = None, pitch=1.
     return circulatory + apparent_mass
 
 
+@dataclass(frozen=True)
+class IndicialGreenberg:
+    """Greenberg's section loads with the circulatory lift lagged by indicial states.
+
+    A section model choice beside :class:`~rotorlab.aero.greenberg.QuasiSteadyGreenberg`
+    (``AeroSettings(section=IndicialGreenberg())``).  Each section carries one lag state
+    ``x_i`` (m/s) per term of ``indicial``, a first-order lag of the three-quarter-chord
+    normal velocity
+
+        w = U_T sin Theta - U_P cos Theta + b Theta_dot,
+        dx_i/dt = (U / b) e_i (w - x_i),      e_i = b_i beta^2 (compressible) or b_i,
+
+    ``beta^2 = 1 - M^2`` (Leishman & Beddoes, J. AHS 34(3), 1989, eq. 2: the Mach-scaled
+    exponents of the circulatory indicial response; floored at 0.05 so a supersonic
+    section keeps a finite time constant).  The lift sees the effective downwash
+    ``w_e = (1 - sum A_i) w + sum A_i x_i`` (the state-space Duhamel integral of
+    ``WagnerIndicial``), entered as the angle offset
+
+        Delta alpha = (w_e - w) / U = sum_i A_i (x_i - w) / U
+
+    added to the quasi-steady angle of attack, so the airfoil tables (stall included)
+    are read at ``alpha + Delta alpha`` and a steady section (``x_i = w``) is exactly the
+    quasi-steady one.  The non-circulatory terms stay Greenberg's (incompressible
+    apparent mass; Leishman & Beddoes's compressible impulsive terms are not modelled).
+
+    Attributes
+    ----------
+    indicial : WagnerIndicial
+        Amplitudes and exponents of the indicial function.
+    compressible : bool
+        Scale the exponents by ``beta^2`` (Leishman & Beddoes).
+    spanwise_terms : int or None
+        The lag-state field ``x_i(r)`` is expanded in this many orthonormal polynomials
+        of the radius over the aerodynamic span (Galerkin on the quadrature nodes);
+        ``None`` keeps one state per aerodynamic node (exact, 3 x 102 states for the
+        Bo105 blade).  The field is a lag of the smooth ``w(r)``, so a few terms carry it
+        (docs/aerodynamics.md measures the difference).
+    noncirculatory, pitch_rate_downwash : bool
+        As in ``QuasiSteadyGreenberg``.
+    """
+
+    indicial: WagnerIndicial = WagnerIndicial()
+    compressible: bool = True
+    spanwise_terms: int | None = 8
+    noncirculatory: bool = True
+    pitch_rate_downwash: bool = True
+
+    def __post_init__(self):
+        if self.spanwise_terms is not None and not (
+            isinstance(self.spanwise_terms, int) and self.spanwise_terms >= 1
+        ):
+            raise ValueError(
+                f"IndicialGreenberg.spanwise_terms must be a positive integer or None, "
+                f"got {self.spanwise_terms!r}"
+            )
+
+    @property
+    def n_terms(self) -> int:
+        """Lag states per section (one per indicial term)."""
+        return len(self.indicial.A)
+
+    def exponents(self, mach) -> tuple:
+        """``e_i`` per term (a tuple): ``b_i beta^2`` (compressible) or ``b_i``, shaped like ``mach``."""
+        if not self.compressible:
+            return tuple(e + 0.0 * mach for e in self.indicial.b)
+        beta2 = 1.0 - mach * mach
+        beta2 = np.where(np.real(beta2) > 0.05, beta2, 0.05 + 0.0 * mach)
+        return tuple(e * beta2 for e in self.indicial.b)
+
+
+def normal_velocity(ut, up, theta, theta_dot, semichord):
+    """Three-quarter-chord normal velocity ``w = U_T sin Theta - U_P cos Theta + b Theta_dot`` (m/s).
+
+    Positive for a positive angle of attack; continuous through reverse flow (where the
+    inflow angle jumps by ``2 pi``), so it is the quantity the states lag.
+    """
+    return ut * np.sin(theta) - up * np.cos(theta) + semichord * theta_dot
+
+
+def lag_rates(model: IndicialGreenberg, lag, w, u, semichord, sound_speed):
+    """``dx_i/dt = (U / b) e_i (w - x_i)`` (m/s^2, a tuple) of the lag states ``lag`` (a tuple)."""
+    return tuple(
+        (u / semichord) * e * (w - x)
+        for e, x in zip(model.exponents(u / sound_speed), lag, strict=True)
+    )
+
+
+def angle_offset(model: IndicialGreenberg, lag, w, u):
+    """``Delta alpha = sum_i A_i (x_i - w) / U`` (rad): effective minus quasi-steady angle."""
+    total = 0.0
+    for a, x in zip(model.indicial.A, lag, strict=True):
+        total = total + a * (x - w)
+    return total / u
+
 
 def fit_states(n_states: int = 3, k_min: float = 0.005, k_max: float = 2.0, n: int = 300):
     """Least-squares fit of Theodorsen's ``C(k)`` by ``n_states`` terms, ``phi(0) = 1/2``.

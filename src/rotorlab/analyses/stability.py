@@ -26,7 +26,8 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..reprs import brief_repr
-from ..solvers.eigen import quadratic_eigen
+from ..solvers.eigen import mixed_eigen, quadratic_eigen
+from ..solvers.eigen import state_matrices as _mixed_state_matrices
 from ..solvers.floquet import RK4, Magnus, floquet_from_monodromy
 from ..solvers.fourier import FourierBasis, harmonics
 from ..solvers.mbc import averaged_fixed_frame, coordinate_names
@@ -177,8 +178,14 @@ def periodic_matrices(state, psi):
     return J["qdd"], J["qd"], J["q"]
 
 
-def state_matrices(M, C, K):
-    """First-order ``A = [[0, I], [-M^-1 K, -M^-1 C]]`` for each azimuth."""
+def state_matrices(M, C, K, first=None):
+    """First-order ``A`` for each azimuth: ``[[0, I], [-M^-1 K, -M^-1 C]]`` without lag states.
+
+    ``first``: the first-order unknowns (``RotorModel.first_order``), whose states follow
+    the modal coordinates and their rates (:func:`rotorlab.solvers.eigen.state_matrices`).
+    """
+    if first is not None and np.any(first):
+        return _mixed_state_matrices(M, C, K, first)
     n = M.shape[-1]
     top = np.concatenate([np.zeros_like(M), np.broadcast_to(np.eye(n), M.shape)], axis=-1)
     bottom = -np.linalg.solve(M, np.concatenate([K, C], axis=-1))  # one factorization
@@ -201,6 +208,11 @@ def stability(
     dynamic_inflow : PittPeters, optional
         Couple three-state dynamic inflow into the multiblade system (``method="mbc"``);
         default: inflow frozen, as the seed.
+
+    With aerodynamic lag states (``IndicialGreenberg``) the linearized system is of mixed
+    order; its roots that belong to the lag states (matched to those of the lag
+    equations alone, :func:`rotorlab.solvers.eigen.mixed_eigen`) are not modes of the
+    blade and are left out, their count in ``extra["lag_state_roots"]``.
     """
     if dynamic_inflow is not None and method != "mbc":
         raise ValueError("dynamic inflow is coupled in the multiblade system: use method='mbc'")
@@ -215,12 +227,20 @@ def stability(
     settings = settings or StabilitySettings()
     t0 = time.perf_counter()
     model = trim_result.model
+    if dynamic_inflow is not None and model.lag is not None:
+        raise ValueError(
+            "dynamic inflow is not coupled with the unsteady section model's lag states "
+            "yet: use the quasi-steady section (aero quasi-steady) or the frozen inflow"
+        )
     om = model.omega
     n = model.beam.n_dof
+    ns = model.n_states
+    first = model.first_order if model.lag is not None else None
     # Azimuth-averaged (constant-coefficient) blade system: frequencies and labels.
     grid = 2 * np.pi * np.arange(settings.mbc_points) / settings.mbc_points
     Mg, Cg, Kg = periodic_matrices(trim_result, grid)
     Mbar, Cbar, Kbar = Mg.mean(0), Cg.mean(0), Kg.mean(0)
+    Mfull, Mbar = Mbar, Mbar[:n, :n]  # the modal block weighs the mode shapes
     variation = max(
         np.abs(Kg - Kbar).max() / np.abs(Kbar).max(),
         np.abs(Cg - Cbar).max() / max(np.abs(Cbar).max(), 1e-300),
@@ -249,7 +269,37 @@ def stability(
                 out[c] = vac_labels[int(np.argmax(mac[:, c]))]
         return out
 
-    if method == "floquet":
+    lag_roots = 0
+    if method == "floquet" and first is not None:
+        avg = mixed_eigen(Mfull, Cbar, Kbar, first)
+        if invariant:
+            keep = ~avg.first_order_root
+            lag_roots = int(np.count_nonzero(avg.first_order_root))
+            entries = [(avg.eigenvalues[k], avg.vectors[:n, k]) for k in np.flatnonzero(keep)]
+        else:
+            fastest = np.abs(avg.eigenvalues).max() / om
+            if settings.exact_coefficients:
+
+                def A(t):
+                    return state_matrices(*periodic_matrices(state, om * np.asarray(t)), first)
+
+            else:
+                interpolant = _interpolant(Mg, Cg, Kg)
+
+                def A(t):
+                    return state_matrices(*interpolant(om * t), first)
+
+            period = 2 * np.pi / om
+            phi, steps = settings.integrator.monodromy(A, period, fastest)
+            fl = floquet_from_monodromy(phi, period)
+            entries, lag_roots = _resolve_with_lag_states(fl, Mfull, Cbar, Kbar, first, om, n)
+        modes = _modes(entries, om, Mbar, energy_label, "blade")
+        extra = {"lag_state_roots": lag_roots}
+        if not invariant:
+            extra.update(floquet_integrator=settings.integrator.name, floquet_steps_per_rev=steps,
+                         floquet_coefficients="exact" if settings.exact_coefficients
+                         else "interpolated")  # fmt: skip
+    elif method == "floquet":
         avg = quadratic_eigen(Mbar, Cbar, Kbar)
         if invariant:
             eta, vecs = avg.eigenvalues, avg.vectors
@@ -288,7 +338,12 @@ def stability(
         Mg, Cg, Kg = periodic_matrices(trim_result, grid)
         MF, CF, KF = averaged_fixed_frame(Mg, Cg, Kg, grid, nb, om)
         names = coordinate_names(nb)
-        if dynamic_inflow is None:
+        if first is not None:
+            lam_all, vec_all, lag_flags = _blockwise_eigen(MF, CF, KF, names, ns, first)
+            lag_roots = int(np.count_nonzero(lag_flags))
+            lam_all, vec_all = lam_all[~lag_flags], vec_all[:, ~lag_flags]
+            vec_all = vec_all.reshape(len(names), ns, -1)[:, :n].reshape(len(names) * n, -1)
+        elif dynamic_inflow is None:
             lam_all, vec_all = _blockwise_eigen(MF, CF, KF, names, n)
         else:
             lam_all, vec_all, inflow_modes = _with_dynamic_inflow(
@@ -307,6 +362,8 @@ def stability(
         entries = _name_cyclic_branches(entries, whirl, om)
         modes = _modes(entries, om, Mbar, energy_label, None)
         extra = {"mbc_coordinates": names, "dynamic_inflow": dynamic_inflow is not None}
+        if first is not None:
+            extra["lag_state_roots"] = lag_roots
         if dynamic_inflow is not None:
             extra["inflow_modes"] = [
                 {"frequency_per_rev": abs(lam_all[k].imag) / om, "real_part_per_s": lam_all[k].real}
@@ -446,6 +503,55 @@ def _resolve_frequencies(fl, avg, om, Mbar, n):
     return entries
 
 
+def _resolve_with_lag_states(fl, M, C, K, first, om, n):
+    """Floquet exponents of a blade with lag states: the blade's, each on its 1/rev branch.
+
+    Each exponent is paired (optimal assignment) with a root of the azimuth-averaged
+    mixed-order system by the correlation of their state vectors ``[q, q_dot / Omega,
+    X / (Omega)]``; the exponents paired with lag-state roots are left out, the others
+    take the branch of the imaginary part nearest their partner's.  Returns the entries
+    ``(eta, q-part)`` and the count left out.
+    """
+    from scipy.linalg import eig as _eig
+
+    lam_a, vec_a = _eig(state_matrices(M, C, K, first))
+    avg = mixed_eigen(M, C, K, first)
+    # flag each full-spectrum averaged root by the nearest flagged one of mixed_eigen's
+    ref = np.concatenate([avg.eigenvalues, avg.eigenvalues.conj()])
+    ref_flag = np.concatenate([avg.first_order_root, avg.first_order_root])
+    flag_a = ref_flag[np.argmin(np.abs(lam_a[:, None] - ref[None, :]), axis=1)]
+    size = fl.vectors.shape[0]
+    scale = np.ones(size)
+    scale[n : 2 * n] = 1.0 / om
+    a = vec_a * scale[:, None]
+    b = fl.vectors * scale[:, None]
+    a /= np.linalg.norm(a, axis=0)
+    b /= np.linalg.norm(b, axis=0)
+    corr = np.abs(a.conj().T @ b) ** 2  # (averaged root, exponent)
+    rows, cols = linear_sum_assignment(-corr)
+    entries, left_out = [], 0
+    seen = set()
+    for r, c in zip(rows, cols, strict=True):
+        eta = fl.exponents[c]
+        if flag_a[r]:
+            left_out += fl.multipliers[c].imag >= -1e-12
+            continue
+        if fl.multipliers[c].imag < -1e-12:
+            continue  # one of each conjugate pair
+        key = (round(float(np.real(fl.multipliers[c])), 12), round(float(np.imag(fl.multipliers[c])), 12))
+        if key in seen:
+            continue
+        seen.add(key)
+        target = abs(lam_a[r].imag)
+        w0 = eta.imag
+        top = int(np.ceil(target / om)) + 2
+        cands = np.array([s * w0 + kk * om for s in (1, -1) for kk in range(-1, top)])
+        cands = cands[cands >= -1e-9]
+        w = float(cands[np.argmin(np.abs(cands - target))])
+        entries.append((complex(eta.real, abs(w)), fl.vectors[:n, c]))
+    return entries, int(left_out)
+
+
 def _interpolant(Mg, Cg, Kg):
     """Fourier interpolant of matrices sampled on a uniform grid: ``psi -> (M, C, K)``."""
     S = Mg.shape[0]
@@ -516,7 +622,7 @@ def _mbc_blocks(names: list[str]) -> list[list[int]]:
     return list(groups.values())
 
 
-def _blockwise_eigen(MF, CF, KF, names, n, tol=1e-12):
+def _blockwise_eigen(MF, CF, KF, names, n, first=None, tol=1e-12):
     """Eigenvalues and vectors of the fixed-frame system, block by decoupled MBC group.
 
     Where the averaged system does not couple two groups (in hover none couple; the
@@ -524,6 +630,9 @@ def _blockwise_eigen(MF, CF, KF, names, n, tol=1e-12):
     Solved together, a collective and a differential mode with equal eigenvalues (blades
     alike in hover) come out as arbitrary mixtures of the two, and a mixture can carry
     the wrong group and label.  The eigenvalues are the same either way.
+
+    With ``first`` (the blade's first-order unknowns, ``n`` of them per coordinate) the
+    blocks are solved as mixed-order systems and a third array flags the lag-state roots.
     """
     blocks = _mbc_blocks(names)
     dof = [np.concatenate([np.arange(j * n, (j + 1) * n) for j in b]) for b in blocks]
@@ -542,17 +651,26 @@ def _blockwise_eigen(MF, CF, KF, names, n, tol=1e-12):
             coupled = max(coupled, *(np.abs(m[np.ix_(dof[b], dof[a])]).max() for m in (MF, CF, KF)))
             if coupled > tol * scale:
                 comp[root(b)] = root(a)
-    lam_all, vec_all = [], []
+    lam_all, vec_all, flag_all = [], [], []
+    first_all = None if first is None else np.tile(np.asarray(first, bool), len(names))
     for r in sorted({root(i) for i in range(len(blocks))}):
         idx = np.concatenate([dof[i] for i in range(len(blocks)) if root(i) == r])
-        eig = quadratic_eigen(*(m[np.ix_(idx, idx)] for m in (MF, CF, KF)))
+        mats = [m[np.ix_(idx, idx)] for m in (MF, CF, KF)]
+        if first_all is None:
+            eig = quadratic_eigen(*mats)
+            flag_all.append(np.zeros(eig.eigenvalues.size, bool))
+        else:
+            eig = mixed_eigen(*mats, first_all[idx])
+            flag_all.append(eig.first_order_root)
         vec = np.zeros((MF.shape[0], eig.vectors.shape[1]), dtype=complex)
         vec[idx] = eig.vectors
         lam_all.append(eig.eigenvalues)
         vec_all.append(vec)
     lam, vec = np.concatenate(lam_all), np.concatenate(vec_all, axis=1)
     order = np.argsort(np.abs(lam), kind="stable")
-    return lam[order], vec[:, order]
+    if first is None:
+        return lam[order], vec[:, order]
+    return lam[order], vec[:, order], np.concatenate(flag_all)[order]
 
 
 def _modes(entries, om, Mbar, energy_label, mbc_default):

@@ -427,7 +427,7 @@ def trim(
         p0 = [getattr(guess, n) for n in names]
     else:
         p0 = initial_guess(model, flight, target, names)
-    zero = np.zeros((basis.n_points, model.beam.n_dof))
+    zero = np.zeros((basis.n_points, model.n_states))
     op0 = op_of(np.asarray(p0)[None, :])
     k0 = model.jacobians(zero, zero, zero, psi, op0, wrt=("q",))["q"]
     row_scale = np.abs(np.einsum("kii->ki", k0)).mean(axis=0)
@@ -445,7 +445,7 @@ def trim(
             lambda x, xd, xdd, pc: jacobians(x, xd, xdd, p_fixed[None, :]),
             basis,
             Om,
-            model.beam.n_dof,
+            model.n_states,
             row_scale=row_scale,
             tol=1e-8,
             max_iter=settings.max_iter,
@@ -457,7 +457,7 @@ def trim(
             jacobians,
             basis,
             Om,
-            model.beam.n_dof,
+            model.n_states,
             q0=response.coefficients,
             p0=p0,
             extra=ExtraEquations(len(names), g, g_jacobian),

@@ -46,3 +46,98 @@ def quadratic_eigen(M, C, K) -> QuadraticEigen:
     x_k = x_k / norm
     order = np.argsort(np.abs(lam_k), kind="stable")
     return QuadraticEigen(eigenvalues=lam_k[order], vectors=x_k[:, order])
+
+
+def state_matrices(M, C, K, first=None):
+    """First-order ``y' = A y`` of ``M x'' + C x' + K x = 0`` with mixed-order coordinates.
+
+    ``first`` (n,) bool marks the coordinates whose equations are first order (their
+    columns of ``M`` vanish: lag states of an unsteady-aerodynamics model); the state is
+    ``y = [x_2, x_2', x_1]`` (second-order coordinates, their rates, first-order ones)
+    and the highest derivatives ``[x_2'', x_1']`` come from the matrix
+    ``E = [M[:, 2], C[:, 1]]``, which must be regular.  Without first-order coordinates
+    this is ``A = [[0, I], [-M^-1 K, -M^-1 C]]``.  Batched over leading axes.
+    """
+    M, C, K = (np.asarray(a) for a in (M, C, K))
+    n = M.shape[-1]
+    first = np.zeros(n, bool) if first is None else np.asarray(first, bool)
+    two = ~first
+    n2 = int(two.sum())
+    E = np.concatenate([M[..., :, two], C[..., :, first]], axis=-1)
+    rhs = np.concatenate([K[..., :, two], C[..., :, two], K[..., :, first]], axis=-1)
+    bottom = -np.linalg.solve(E, rhs)  # rows: x_2'' then x_1'
+    top = np.zeros((*M.shape[:-2], n2, rhs.shape[-1]))
+    top[..., :, n2 : 2 * n2] = np.eye(n2)
+    return np.concatenate([top, bottom], axis=-2)
+
+
+def displacements(vectors, first):
+    """Return the coordinates ``x = [x_2, x_1]`` (original order) of states ``[x_2, x_2', x_1]``."""
+    first = np.asarray(first, bool)
+    n2 = int((~first).sum())
+    x = np.zeros((first.size, *vectors.shape[1:]), dtype=vectors.dtype)
+    x[~first] = vectors[:n2]
+    x[first] = vectors[2 * n2 :]
+    return x
+
+
+@dataclass(frozen=True)
+class MixedEigen:
+    """Eigenpairs of a mixed-order system (:func:`state_matrices`), ``Im lambda >= 0``.
+
+    Attributes
+    ----------
+    eigenvalues : (k,) complex array
+        Sorted by ``|lambda|``.
+    vectors : (n, k) complex array
+        The coordinates ``x`` of each eigenvector, normalized so that the second-order
+        part has ``x^H M x = 1`` (unit length where that vanishes).
+    first_order_root : (k,) bool array
+        The roots that belong to the first-order coordinates: matched (optimal
+        assignment, distance in the complex plane) to the roots of those equations alone
+        (``x_1' = -C_11^-1 K_11 x_1``) rather than to the second-order system with the
+        first-order coordinates condensed statically (their zero-frequency response).
+    """
+
+    eigenvalues: np.ndarray
+    vectors: np.ndarray
+    first_order_root: np.ndarray
+
+
+def mixed_eigen(M, C, K, first) -> MixedEigen:
+    """Eigenanalysis of ``M x'' + C x' + K x = 0`` with the first-order coordinates ``first``."""
+    from scipy.optimize import linear_sum_assignment
+
+    M, C, K = (np.asarray(a, dtype=float) for a in (M, C, K))
+    first = np.asarray(first, bool)
+    two = ~first
+    lam, vec = sla.eig(state_matrices(M, C, K, first))
+    # Uncoupled references: the second-order system with x_1 at its static response
+    # x_1 = -K_11^-1 (K_12 x_2 + C_12 x_2'), and the first-order equations alone.
+    K11 = K[np.ix_(first, first)]
+    C11 = C[np.ix_(first, first)]
+    S_k = np.linalg.solve(K11, K[np.ix_(first, two)])
+    S_c = np.linalg.solve(K11, C[np.ix_(first, two)])
+    M22 = M[np.ix_(two, two)] - C[np.ix_(two, first)] @ S_c
+    C22 = C[np.ix_(two, two)] - C[np.ix_(two, first)] @ S_k - K[np.ix_(two, first)] @ S_c
+    K22 = K[np.ix_(two, two)] - K[np.ix_(two, first)] @ S_k
+    condensed = sla.eigvals(state_matrices(M22, C22, K22))
+    alone = sla.eigvals(-np.linalg.solve(C11, K11))
+    reference = np.concatenate([condensed, alone])
+    is_first = np.concatenate([np.zeros(condensed.size, bool), np.ones(alone.size, bool)])
+    rows, cols = linear_sum_assignment(np.abs(lam[:, None] - reference[None, :]))
+    flags = np.zeros(lam.size, bool)
+    flags[rows] = is_first[cols]
+    x = displacements(vec, first)
+    tol = 1e-9 * max(1.0, np.abs(lam).max())
+    keep = lam.imag > tol
+    real = np.abs(lam.imag) <= tol
+    lam_k = np.concatenate([lam[keep], lam[real].real.astype(complex)])
+    x_k = np.concatenate([x[:, keep], x[:, real]], axis=1)
+    f_k = np.concatenate([flags[keep], flags[real]])
+    M_2 = M[np.ix_(two, two)]
+    m_norm = np.abs(np.einsum("ik,ij,jk->k", x_k[two].conj(), M_2, x_k[two]))
+    norm = np.where(m_norm > 1e-300, np.sqrt(m_norm), np.linalg.norm(x_k, axis=0))
+    x_k = x_k / norm
+    order = np.argsort(np.abs(lam_k), kind="stable")
+    return MixedEigen(lam_k[order], x_k[:, order], f_k[order])

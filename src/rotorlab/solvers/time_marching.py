@@ -48,3 +48,23 @@ def rk4(accel, q0, qd0, t0: float, dt: float, n_steps: int, record=None):
         if record is not None:
             record(k + 1, t, q, qd)
     return q, qd
+
+
+def rk4_first_order(rate, y0, t0: float, dt: float, n_steps: int, record=None):
+    """March ``dy/dt = rate(t, y)`` ``n_steps`` fixed RK4 steps (batched like :func:`rk4`).
+
+    For systems with first-order unknowns (aerodynamic lag states), whose state
+    ``y = [q, q_dot, X]`` has no second-order form.  ``record(step_index, t, y)`` after
+    every step.  Returns ``y`` at ``t0 + n_steps dt``.
+    """
+    y = np.array(y0, float)
+    for k in range(n_steps):
+        t = t0 + k * dt
+        k1 = rate(t, y)
+        k2 = rate(t + 0.5 * dt, y + 0.5 * dt * k1)
+        k3 = rate(t + 0.5 * dt, y + 0.5 * dt * k2)
+        k4 = rate(t + dt, y + dt * k3)
+        y = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        if record is not None:
+            record(k + 1, t0 + (k + 1) * dt, y)
+    return y
