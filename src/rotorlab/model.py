@@ -69,6 +69,23 @@ class AeroSettings:
     compressibility: PrandtlGlauert | None = PrandtlGlauert()
 
 
+#: The section models by the names files and the command line give them.
+AERO_MODELS = ("quasi-steady", "unsteady")
+
+
+def aero_settings(name: str) -> AeroSettings:
+    """Return the ``AeroSettings`` of a section-model name (``AERO_MODELS``).
+
+    ``"quasi-steady"``: the seed's Greenberg theory (default); ``"unsteady"``:
+    ``IndicialGreenberg()``, its circulatory lift lagged by Wagner states.
+    """
+    if name == "quasi-steady":
+        return AeroSettings()
+    if name == "unsteady":
+        return AeroSettings(section=IndicialGreenberg())
+    raise ValueError(f"aero: got {name!r}; allowed: {', '.join(AERO_MODELS)}")
+
+
 @dataclass
 class RotorModel:
     """A rotor ready to evaluate: structure + aerodynamics + inflow model.
@@ -129,6 +146,11 @@ class RotorModel:
             if isinstance(sec, IndicialGreenberg)
             else None
         )
+
+    @property
+    def aero_name(self) -> str:
+        """The section model's name (``AERO_MODELS``; ``"unsteady"`` for any indicial one)."""
+        return "quasi-steady" if self.lag is None else "unsteady"
 
     @property
     def n_states(self) -> int:

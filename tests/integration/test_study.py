@@ -31,6 +31,8 @@ def test_bundled_studies_load():
          "speed"),
         ('name = "x"\nkind = "hover-morphing"\nrotors = ["a"]\nhover_thrust = 1.0\n'
          'seed_claims = "yes"\n', "seed_claims"),
+        ('name = "x"\nkind = "hover-morphing"\nrotors = ["a"]\nhover_thrust = 1.0\n'
+         'aero = "dynamic-stall"\n', "aero"),
     ],
 )  # fmt: skip
 def test_bad_study_files_name_the_field(tmp_path, text, field):
@@ -202,3 +204,18 @@ def test_a_case_that_cannot_trim_is_reported_not_fatal(tmp_path):
     assert "ConvergenceError" in res["failed_cases"][0]["error"]
     page = (tmp_path / "out" / "report.html").read_text()
     assert "Failed cases" in page and "ConvergenceError" in page
+
+
+def test_a_study_with_unsteady_aerodynamics_records_it(tmp_path):
+    from rotorlab.cli import main
+
+    path = tmp_path / "unsteady.toml"
+    path.write_text(
+        'name = "unsteady"\nkind = "forward-flight"\nrotors = ["bo105-baseline"]\n'
+        'aero = "unsteady"\n[[flights]]\nadvance_ratio = 0.15\nshaft_tilt_deg = 2.0\n'
+        "[target]\nthrust = 25000.0\n[numerics]\nharmonics = 5\n"
+    )
+    out = tmp_path / "out"
+    assert main(["study", str(path), "-o", str(out), "--workers", "1"]) == 0
+    (case,) = json.loads((out / "results.json").read_text())["cases"]
+    assert case["status"] == "ok" and case["aero"] == "unsteady" and case["dampings"]

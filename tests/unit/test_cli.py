@@ -274,3 +274,22 @@ def test_mbc_in_forward_flight_says_why_it_can_differ_from_floquet(capsys):
     assert "MBC averages the periodic terms out" in capsys.readouterr().out
     assert main([*base, "--mu", "0"]) == 0  # hover: the two agree, no note
     assert "MBC averages" not in capsys.readouterr().out
+
+
+def test_unsteady_aero_option_reaches_trim_and_stability(capsys):
+    base = ["bo105-baseline", "--mu", "0.15", "--shaft-deg", "2", "--thrust", "25000",
+            "--harmonics", "5", "--n-flap", "3", "--n-lag", "3", "--n-torsion", "2", "--json"]  # fmt: skip
+    out = {}
+    for aero in ("quasi-steady", "unsteady"):
+        assert main(["trim", *base, "--aero", aero]) == 0
+        out[aero] = json.loads(capsys.readouterr().out)
+        assert out[aero]["aero"] == aero
+    # the lag changes the cyclic the rotor needs (same thrust, same hub moments)
+    assert abs(out["unsteady"]["controls_deg"]["theta1c"]
+               - out["quasi-steady"]["controls_deg"]["theta1c"]) > 0.01  # fmt: skip
+    assert main(["stability", *base, "--aero", "unsteady"]) == 0
+    case = json.loads(capsys.readouterr().out)["cases"][0]
+    assert case["aero"] == "unsteady" and case["lag_state_roots"] == 24
+    assert main(["stability", *base, "--aero", "unsteady", "--method", "mbc",
+                 "--inflow-dynamics", "pitt-peters"]) == 2  # fmt: skip
+    assert "--aero unsteady" in capsys.readouterr().err

@@ -150,22 +150,28 @@ def forward_flight_task(task: dict) -> list[dict]:
         task["stability"],
         task["t0"],
         validation=task.get("validation"),
+        aero=task.get("aero", "quasi-steady"),
     )
 
 
 def forward_flight_cases(rotor, flight, target, inflows, numerics, stability_options,
-                         t0, validation=None) -> list[dict]:  # fmt: skip
+                         t0, validation=None, aero="quasi-steady") -> list[dict]:  # fmt: skip
     """Trim ``rotor`` at ``flight`` with each inflow; the study's case records.
 
     ``numerics`` and ``stability_options`` are the study's ``Numerics`` and
     ``StabilityOptions`` as dicts (``None``: no stability); ``t0`` starts the progress
     clock; ``validation`` the study's ``ValidationOptions`` as a dict (``None``: none),
-    which adds each case's comparison with the measurement (``record["validation"]``).
+    which adds each case's comparison with the measurement (``record["validation"]``);
+    ``aero`` the section model's name (``rotorlab.model.aero_settings``), recorded in each
+    case where it is not the default quasi-steady one.
     """
     from ..aero.freewake.wake import FreeWakeSettings
+    from ..model import aero_settings
     from .freewake import free_wake_trim
     from .stability import stability
     from .trim import TrimSettings, trim
+
+    section = aero_settings(aero)
 
     num = numerics
     settings = TrimSettings(harmonics=num["harmonics"])
@@ -191,12 +197,14 @@ def forward_flight_cases(rotor, flight, target, inflows, numerics, stability_opt
     _say(f"{label}: trimming with linear inflow ...", t0)
     t = time.perf_counter()
     try:
-        linear = trim(rotor, flight, target, settings=settings)
+        linear = trim(rotor, flight, target, settings=settings, aero=section)
     except ConvergenceError as exc:  # every case of this rotor x flight needs it
         return [failed(inflow, exc) for inflow in inflows]
     t_trim = time.perf_counter() - t
 
     def compared(record, tr, wake=None):
+        if aero != "quasi-steady":  # absent by default: the stored study baselines stay
+            record["aero"] = aero
         if validation is not None:
             from .validation import hart2_comparison, hart2_vortex_comparison
 
@@ -217,7 +225,8 @@ def forward_flight_cases(rotor, flight, target, inflows, numerics, stability_opt
         wake = FreeWakeSettings(azimuth_step_deg=num["wake_step_deg"], free_turns=num["wake_turns"])
         t = time.perf_counter()
         try:
-            fw = free_wake_trim(rotor, flight, target, settings=settings, wake=wake, linear=linear)
+            fw = free_wake_trim(rotor, flight, target, settings=settings, wake=wake, linear=linear,
+                                aero=section)  # fmt: skip
         except ConvergenceError as exc:
             cases.append(failed("free-wake", exc))
         else:
@@ -370,6 +379,7 @@ def run_study(study: StudyDefinition, base_dir: Path, workers: int | None = None
                 "numerics": study.numerics.model_dump(),
                 "stability": study.stability.model_dump() if study.stability else None,
                 "validation": study.validation.model_dump() if study.validation else None,
+                "aero": study.aero,
             }
             for flight in study.flights
             for rotor in study.rotors

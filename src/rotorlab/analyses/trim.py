@@ -199,6 +199,7 @@ class TrimResult:
             "shaft_tilt_deg": math.degrees(self.shaft_tilt),
             "trim": self.target.kind,
             "inflow": inflow_name(self.model.inflow),
+            "aero": self.model.aero_name,
             "controls_deg": {k: math.degrees(v) for k, v in self.controls.items()},
             # Prescribed, not trimmed: theta_n cos(n psi - phi_n), HART II convention.
             "higher_harmonic_pitch": [

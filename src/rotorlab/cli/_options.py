@@ -126,6 +126,14 @@ def add_response_options(p) -> None:
         "to 4 R from the rotor)",
     )
     p.add_argument(
+        "--aero",
+        choices=["quasi-steady", "unsteady"],
+        default="quasi-steady",
+        help="section aerodynamics: quasi-steady Greenberg theory (the seed's, default), or "
+        "unsteady: the circulatory lift lagged by Wagner indicial states with Leishman-"
+        "Beddoes Mach scaling, carried as blade unknowns (docs/aerodynamics.md)",
+    )
+    p.add_argument(
         "--harmonics",
         type=t.int_range(1, t.MAX_HARMONICS),
         default=8,

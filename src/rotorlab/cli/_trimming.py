@@ -14,6 +14,13 @@ def inflow_model(args):
     return UniformInflow() if kind == "uniform" else LinearInflow(kind)
 
 
+def aero(args):
+    """Return the ``AeroSettings`` of ``--aero``."""
+    from ..model import aero_settings
+
+    return aero_settings(args.aero)
+
+
 def trim_settings(args):
     """Return the ``TrimSettings`` of ``--harmonics`` (exit 2 if refused)."""
     from ..analyses.trim import TrimSettings
@@ -31,7 +38,7 @@ def trimmed(args, rotor, flight, target, progress=None):
     settings = trim_settings(args)
     if args.inflow != "free-wake":
         return trim(
-            rotor, flight, target, structure=structure_settings(args),
+            rotor, flight, target, structure=structure_settings(args), aero=aero(args),
             inflow=inflow_model(args), settings=settings, progress=progress,
         )  # fmt: skip
     from ..aero.freewake.wake import FreeWakeSettings
@@ -49,8 +56,8 @@ def trimmed(args, rotor, flight, target, progress=None):
             "converges to a spurious state or not at all (docs/freewake.md); use a linear inflow"
         )
     return free_wake_trim(
-        rotor, flight, target, structure=structure_settings(args), settings=settings,
-        wake=wake, progress=progress_line,
+        rotor, flight, target, structure=structure_settings(args), aero=aero(args),
+        settings=settings, wake=wake, progress=progress_line,
     )  # fmt: skip
 
 

@@ -68,8 +68,8 @@ def to_json(results, trims, warnings) -> dict:
     cases = []
     for r, tr, w in zip(results, trims, warnings, strict=True):
         d, s = r.to_dict(), tr.to_dict()
-        state = {k: s[k] for k in ("shaft_tilt_deg", "inflow", "controls_deg", "thrust_N",
-                                   "moments_Nm", "higher_harmonic_pitch")}  # fmt: skip
+        state = {k: s[k] for k in ("shaft_tilt_deg", "inflow", "aero", "controls_deg",
+                                   "thrust_N", "moments_Nm", "higher_harmonic_pitch")}  # fmt: skip
         cases.append({"advance_ratio": d.pop("advance_ratio"), **state,
                       **{k: v for k, v in d.items() if k not in ("rotor", "method")},
                       "warnings": w})  # fmt: skip
@@ -91,6 +91,9 @@ def run(args) -> int:
         if args.method != "mbc":
             o.fail("--inflow-dynamics pitt-peters is coupled in the multiblade system: "
                  "use --method mbc")  # fmt: skip
+        if args.aero != "quasi-steady":
+            o.fail(f"--inflow-dynamics pitt-peters is not coupled with --aero {args.aero}'s lag "
+                   "states yet: use --aero quasi-steady, or the frozen inflow")  # fmt: skip
         from ..aero.dynamic_inflow import PittPeters
 
         dynamic = PittPeters()

@@ -21,6 +21,11 @@ case with a bundled measurement (``rotorlab.analyses.validation``: HART II secti
 airloads and tip deflections); its results and report carry the measured values beside
 the computed ones.
 
+``aero`` picks the section aerodynamics of a forward-flight study's trims and stability:
+``"quasi-steady"`` (Greenberg, the seed's; default) or ``"unsteady"`` (indicial Wagner lag
+states, ``rotorlab.aero.unsteady``).  A hover-morphing study's trims are steady, where the
+two are the same (no lag in a steady flow), so it keeps the quasi-steady one.
+
 Rotors are bundled names or files relative to the study file, in its folder or below.
 """
 
@@ -36,6 +41,8 @@ from .base import DefinitionModel, Name, NotTiny, Positive
 from .flight import FlightCondition, WindTunnelTrim, hhc_harmonic_problems
 
 Inflow = Literal["linear", "free-wake"]
+#: Section aerodynamics (``rotorlab.model.aero_settings``).
+Aero = Literal["quasi-steady", "unsteady"]
 
 
 class StabilityOptions(DefinitionModel):
@@ -106,6 +113,7 @@ class StudyDefinition(DefinitionModel):
     stability: StabilityOptions | None = StabilityOptions()
     hover_thrust: Positive | None = None
     numerics: Numerics = Numerics()
+    aero: Aero = "quasi-steady"
     seed_claims: bool = False
     validation: ValidationOptions | None = None
 

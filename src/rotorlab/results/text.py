@@ -97,7 +97,8 @@ def format_trim(res) -> str:
     tip = d["tip_deflection"]
     lines = [
         f"trim of {d['rotor']}: mu = {d['advance_ratio']:.3f}, shaft tilt {d['shaft_tilt_deg']:.2f} deg forward, "
-        f"{d['trim']} trim, {d['inflow']} inflow",
+        f"{d['trim']} trim, {d['inflow']} inflow"
+        + ("" if d.get("aero", "quasi-steady") == "quasi-steady" else f", {d['aero']} aerodynamics"),
         f"  converged in {d['newton_iterations']} Newton steps with "
         f"{_count(d.get('jacobian_evaluations'), 'Jacobian') if d.get('jacobian_evaluations') != 0 else 'the previous Jacobian'}"
         f", scaled residual {d['residual_norm']:.1e}, "
@@ -144,6 +145,10 @@ def format_stability(res, n_modes: int = 12, max_frequency: float = float("inf")
             f"  {m.label + ' ' + str(m.order):<12} {m.mbc!s:<13} {m.frequency_per_rev:11.4f} {m.frequency_hz:10.3f} "
             f"{m.real_part_per_s:10.4f} {m.real_part_per_rev:10.5f} {m.damping_ratio:8.4f}"
         )
+    lag_roots = res.extra.get("lag_state_roots")
+    if lag_roots:
+        lines.append(f"  ({lag_roots} roots of the aerodynamic lag states left out: "
+                     "not modes of the blade)")  # fmt: skip
     if res.method == "mbc" and res.advance_ratio > 0:
         lines.append(
             "  note: MBC averages the periodic terms out (constant coefficients); in forward "
