@@ -197,3 +197,15 @@ def test_profile_attributes_a_function_by_caller():
         0.05, abs=0.02
     )
     assert cum(stats, "elsewhere.py", "_inner") == 0.0
+
+
+def test_unsteady_aero_cost_benchmark_smoke():
+    mod = _load("bench_unsteady_aero")
+    from rotorlab.structure.beam import StructureSettings
+
+    res = mod.run(StructureSettings(3, 3, 2), harmonics=6)
+    qs, us = res["quasi_steady"], res["unsteady"]
+    assert us["states_per_blade"] == qs["states_per_blade"] + 24
+    assert abs(us["theta1c_rad"] - qs["theta1c_rad"]) > 1e-4  # the lag is in the trim
+    # ratios measured in this one run: the lag states cost more than none
+    assert all(r > 1.0 for r in res["ratio_unsteady_over_quasi_steady"].values()), res

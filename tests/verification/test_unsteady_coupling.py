@@ -212,3 +212,27 @@ def test_forward_flight_perturbation_decays_at_the_floquet_rate(unsteady_trim):
         y = rk4_first_order(lambda t, yy: model.state_rate(t, yy, op), y, 0.0, T / steps, steps)
     rate = np.log(amps[-1] / amps[0]) / (3 * T)
     assert rate == pytest.approx(lag1.real_part_per_s, rel=0.02)
+
+
+def test_floquet_with_lag_states_finds_the_blade_modes_that_mbc_finds():
+    # HART II MN (mu = 0.15, 3/rev HHC): every blade mode below 6/rev, lag-state roots left
+    # out, at the frequency of the constant-coefficient (MBC collective) mode of its name
+    # (the pairing once gave lag 2 the branch 1.34/rev against MBC's 4.66), and the
+    # Floquet real parts within the periodic system's spread of MBC's four coordinates.
+    from rotorlab.definition.study import load_study
+
+    study, base = load_study("hart2-mn")
+    tr = trim(load_rotor(study.rotors[0], relative_to=base), study.flights[0], study.target,
+              aero=AeroSettings(section=IndicialGreenberg()),
+              settings=TrimSettings(harmonics=10))  # fmt: skip
+    fl = [m for m in stability(tr, "floquet").modes if m.frequency_per_rev < 6]
+    mb = stability(tr, "mbc").modes
+    assert sorted((m.label, m.order) for m in fl) == [
+        ("flap", 1), ("flap", 2), ("flap", 3), ("lag", 1), ("lag", 2), ("torsion", 1)]
+    for m in fl:
+        same = [x for x in mb if (x.label, x.order) == (m.label, m.order)]
+        coll = next(x for x in same if x.mbc == "collective")
+        assert m.frequency_per_rev == pytest.approx(coll.frequency_per_rev, abs=0.05)
+        spread = [x.real_part_per_s for x in same]
+        margin = 0.5 * (max(spread) - min(spread)) + 0.1 * abs(coll.real_part_per_s)
+        assert min(spread) - margin <= m.real_part_per_s <= max(spread) + margin

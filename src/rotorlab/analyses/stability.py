@@ -26,9 +26,9 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..reprs import brief_repr
-from ..solvers.eigen import mixed_eigen, quadratic_eigen
+from ..solvers.eigen import mixed_eigen, quadratic_eigen, slowed, track_first_order_roots
 from ..solvers.eigen import state_matrices as _mixed_state_matrices
-from ..solvers.floquet import RK4, Magnus, floquet_from_monodromy
+from ..solvers.floquet import RK4, FloquetResult, Magnus, floquet_from_monodromy
 from ..solvers.fourier import FourierBasis, harmonics
 from ..solvers.mbc import averaged_fixed_frame, coordinate_names
 from .modes import rotating_modes
@@ -277,22 +277,17 @@ def stability(
             lag_roots = int(np.count_nonzero(avg.first_order_root))
             entries = [(avg.eigenvalues[k], avg.vectors[:n, k]) for k in np.flatnonzero(keep)]
         else:
-            fastest = np.abs(avg.eigenvalues).max() / om
             if settings.exact_coefficients:
 
-                def A(t):
-                    return state_matrices(*periodic_matrices(state, om * np.asarray(t)), first)
+                def coefficients(psi):
+                    return periodic_matrices(state, psi)
 
             else:
-                interpolant = _interpolant(Mg, Cg, Kg)
+                coefficients = _interpolant(Mg, Cg, Kg)
 
-                def A(t):
-                    return state_matrices(*interpolant(om * t), first)
-
-            period = 2 * np.pi / om
-            phi, steps = settings.integrator.monodromy(A, period, fastest)
-            fl = floquet_from_monodromy(phi, period)
-            entries, lag_roots = _resolve_with_lag_states(fl, Mfull, Cbar, Kbar, first, om, n)
+            entries, lag_roots, steps = _floquet_with_lag_states(
+                coefficients, settings, avg, (Mfull, Cbar, Kbar), first, om, n, Mbar
+            )
         modes = _modes(entries, om, Mbar, energy_label, "blade")
         extra = {"lag_state_roots": lag_roots}
         if not invariant:
@@ -503,53 +498,102 @@ def _resolve_frequencies(fl, avg, om, Mbar, n):
     return entries
 
 
-def _resolve_with_lag_states(fl, M, C, K, first, om, n):
-    """Floquet exponents of a blade with lag states: the blade's, each on its 1/rev branch.
+def _floquet_with_lag_states(coefficients, settings, avg, averaged, first, om, n, Mbar):
+    """Floquet modes of a blade with lag states, the lag-state roots left out.
 
-    Each exponent is paired (optimal assignment) with a root of the azimuth-averaged
-    mixed-order system by the correlation of their state vectors ``[q, q_dot / Omega,
-    X / (Omega)]``; the exponents paired with lag-state roots are left out, the others
-    take the branch of the imaginary part nearest their partner's.  Returns the entries
-    ``(eta, q-part)`` and the count left out.
+    ``coefficients(psi) -> (M, C, K)``.  The lag-state multipliers are followed from where
+    the lag equations are made fast (their rates' columns of ``C`` scaled down,
+    :func:`rotorlab.solvers.eigen.track_first_order_roots`: there they are the smallest
+    multipliers, about 0); the others are the blade's, each exponent on the 1/rev branch of
+    the averaged mode (``avg``, lag roots flagged) it resembles most.  The path starts at
+    the factor 0.05, where the slowest lag root of the bundled rotors has a multiplier
+    below 1e-8 and the most damped blade mode one above 1e-3, and each monodromy takes
+    the steps its own fastest averaged root needs (``averaged``: the azimuth-averaged
+    ``M, C, K``).  Returns the entries, the count left out (one per conjugate pair) and
+    the steps per revolution.
     """
-    from scipy.linalg import eig as _eig
+    period = 2 * np.pi / om
+    M0, C0, K0 = averaged
+    steps = {}
 
-    lam_a, vec_a = _eig(state_matrices(M, C, K, first))
-    avg = mixed_eigen(M, C, K, first)
-    # flag each full-spectrum averaged root by the nearest flagged one of mixed_eigen's
-    ref = np.concatenate([avg.eigenvalues, avg.eigenvalues.conj()])
-    ref_flag = np.concatenate([avg.first_order_root, avg.first_order_root])
-    flag_a = ref_flag[np.argmin(np.abs(lam_a[:, None] - ref[None, :]), axis=1)]
-    size = fl.vectors.shape[0]
-    scale = np.ones(size)
-    scale[n : 2 * n] = 1.0 / om
-    a = vec_a * scale[:, None]
-    b = fl.vectors * scale[:, None]
-    a /= np.linalg.norm(a, axis=0)
-    b /= np.linalg.norm(b, axis=0)
-    corr = np.abs(a.conj().T @ b) ** 2  # (averaged root, exponent)
-    rows, cols = linear_sum_assignment(-corr)
-    entries, left_out = [], 0
-    seen = set()
-    for r, c in zip(rows, cols, strict=True):
-        eta = fl.exponents[c]
-        if flag_a[r]:
-            left_out += fl.multipliers[c].imag >= -1e-12
+    def spectrum(factor):
+        fast = np.abs(np.linalg.eigvals(state_matrices(M0, slowed(C0, first, factor), K0,
+                                                       first))).max() / om  # fmt: skip
+
+        def A(t):
+            M, C, K = coefficients(om * np.asarray(t))
+            return state_matrices(M, slowed(C, first, factor), K, first)
+
+        phi, steps[factor] = settings.integrator.monodromy(A, period, fast)
+        return np.linalg.eig(phi)
+
+    flags = track_first_order_roots(spectrum, int(np.count_nonzero(first)), np.abs,
+                                    steps=12, start=0.05)  # fmt: skip
+    lam, vec = spectrum(1.0)
+    keep = ~flags
+    fl = FloquetResult(None, lam[keep], np.log(lam[keep].astype(complex)) / period, vec[:, keep])
+    blade = ~avg.first_order_root
+    blade_avg = _Averaged(avg.eigenvalues[blade], avg.vectors[:n, blade])
+    left_out = int(np.count_nonzero(flags & (lam.imag >= -1e-12)))
+    return _resolve_by_assignment(fl, blade_avg, om, Mbar, n), left_out, steps[1.0]
+
+
+def _branch(w0, target, om):
+    """Return the frequency ``+-w0 + k Omega >= 0`` nearest ``target`` (rad/s)."""
+    top = int(np.ceil(target / om)) + 2
+    cands = np.array([s * w0 + kk * om for s in (1, -1) for kk in range(-1, top)])
+    cands = cands[cands >= -1e-9]
+    return float(cands[np.argmin(np.abs(cands - target))])
+
+
+def _resolve_by_assignment(fl, avg, om, Mbar, n):
+    """Pair the Floquet exponents one to one with the averaged blade modes, resolve branches.
+
+    The pairing (optimal assignment) weighs, per revolution, the distance of the real
+    parts, that of the frequencies modulo 1/rev, and ``1 - MAC`` of the modal parts: with
+    lag states the modal part of a mode's Floquet vector can resemble a neighbour's
+    averaged one (MAC 0.46 against 0.0 for the right one on HART II's lag 2), which the
+    exponents themselves tell apart.
+    """
+    lam = fl.multipliers
+    picked, seen_real = [], []
+    for k in range(lam.size):
+        if lam[k].imag < -1e-12 or lam[k] == 0:
             continue
-        if fl.multipliers[c].imag < -1e-12:
-            continue  # one of each conjugate pair
-        key = (round(float(np.real(fl.multipliers[c])), 12), round(float(np.imag(fl.multipliers[c])), 12))
-        if key in seen:
-            continue
-        seen.add(key)
-        target = abs(lam_a[r].imag)
-        w0 = eta.imag
-        top = int(np.ceil(target / om)) + 2
-        cands = np.array([s * w0 + kk * om for s in (1, -1) for kk in range(-1, top)])
-        cands = cands[cands >= -1e-9]
-        w = float(cands[np.argmin(np.abs(cands - target))])
-        entries.append((complex(eta.real, abs(w)), fl.vectors[:n, c]))
-    return entries, int(left_out)
+        if abs(lam[k].imag) <= 1e-12:
+            if any(abs(lam[k] - r) < 1e-12 for r in seen_real):
+                continue
+            seen_real.append(lam[k])
+        picked.append(k)
+    eta = fl.exponents[picked]
+    X = fl.vectors[:n, picked]
+    V = avg.vectors
+    mac = np.abs(V.conj().T @ Mbar @ X) ** 2 / (
+        np.real(np.einsum("ik,ij,jk->k", V.conj(), Mbar, V))[:, None]
+        * np.real(np.einsum("ik,ij,jk->k", X.conj(), Mbar, X))[None, :]
+    )  # (averaged, Floquet)
+    target = np.abs(avg.eigenvalues.imag)
+    cost = np.zeros(mac.shape)
+    for j, t in enumerate(target):
+        for i, e in enumerate(eta):
+            cost[j, i] = (abs(e.real - avg.eigenvalues[j].real) + abs(_branch(e.imag, t, om) - t)
+                          ) / om + 1.0 - mac[j, i]  # fmt: skip
+    rows, cols = linear_sum_assignment(cost)
+    partner = dict(zip(cols, rows, strict=True))
+    entries = []
+    for i, k in enumerate(picked):
+        j = partner.get(i, int(np.argmax(mac[:, i])))
+        entries.append((complex(eta[i].real, abs(_branch(eta[i].imag, target[j], om))),
+                        fl.vectors[:n, k]))  # fmt: skip
+    return entries
+
+
+@dataclass(frozen=True)
+class _Averaged:
+    """Eigenvalues and modal parts of the averaged blade modes (as ``QuadraticEigen``)."""
+
+    eigenvalues: np.ndarray
+    vectors: np.ndarray
 
 
 def _interpolant(Mg, Cg, Kg):

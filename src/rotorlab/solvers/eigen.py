@@ -81,6 +81,48 @@ def displacements(vectors, first):
     return x
 
 
+def slowed(C, first, factor):
+    """``C`` with the columns of the first-order coordinates times ``factor``.
+
+    Their rates ``x_1'`` then enter as ``factor x_1'``: ``factor -> 0`` makes the
+    first-order equations instantaneous (their static response), ``1`` is the system.
+    """
+    C = np.array(C, dtype=float, copy=True)
+    C[..., :, np.asarray(first, bool)] *= factor
+    return C
+
+
+def track_first_order_roots(spectrum, n_first: int, smallest, steps: int = 16,
+                            start: float = 1e-3) -> np.ndarray:  # fmt: skip
+    """Flag which roots of a mixed-order system belong to its first-order coordinates.
+
+    Continuation in the factor ``s`` on the first-order rates (:func:`slowed`) from
+    ``start`` to 1 in ``steps`` geometric steps: at ``s = start`` those roots are the
+    ``n_first`` farthest from the others (``smallest(values)``: their ranking key,
+    ascending); each later step pairs its roots with the previous step's by the overlap
+    of their eigenvectors (optimal assignment), which varies smoothly along the path
+    even where eigenvalues pass close to each other.
+
+    ``spectrum(s) -> (values (m,), vectors (m, m))`` of the state matrix (or the
+    monodromy) at factor ``s``.  Returns the flags (m,) of the last step's roots, in its
+    order.
+    """
+    from scipy.optimize import linear_sum_assignment
+
+    values, vectors = spectrum(start)
+    flags = np.zeros(values.size, bool)
+    flags[np.argsort(smallest(values), kind="stable")[:n_first]] = True
+    prev = vectors / np.linalg.norm(vectors, axis=0)
+    for factor in np.geomspace(start, 1.0, steps + 1)[1:]:
+        values, vectors = spectrum(factor)
+        vectors = vectors / np.linalg.norm(vectors, axis=0)
+        rows, cols = linear_sum_assignment(-np.abs(prev.conj().T @ vectors))
+        new = np.zeros(values.size, bool)
+        new[cols] = flags[rows]
+        flags, prev = new, vectors
+    return flags
+
+
 @dataclass(frozen=True)
 class MixedEigen:
     """Eigenpairs of a mixed-order system (:func:`state_matrices`), ``Im lambda >= 0``.
@@ -93,10 +135,9 @@ class MixedEigen:
         The coordinates ``x`` of each eigenvector, normalized so that the second-order
         part has ``x^H M x = 1`` (unit length where that vanishes).
     first_order_root : (k,) bool array
-        The roots that belong to the first-order coordinates: matched (optimal
-        assignment, distance in the complex plane) to the roots of those equations alone
-        (``x_1' = -C_11^-1 K_11 x_1``) rather than to the second-order system with the
-        first-order coordinates condensed statically (their zero-frequency response).
+        The roots that belong to the first-order coordinates, followed from where those
+        equations are made fast (:func:`track_first_order_roots`: there they are the
+        roots of most negative real part, far from the second-order system's).
     """
 
     eigenvalues: np.ndarray
@@ -106,28 +147,15 @@ class MixedEigen:
 
 def mixed_eigen(M, C, K, first) -> MixedEigen:
     """Eigenanalysis of ``M x'' + C x' + K x = 0`` with the first-order coordinates ``first``."""
-    from scipy.optimize import linear_sum_assignment
-
     M, C, K = (np.asarray(a, dtype=float) for a in (M, C, K))
     first = np.asarray(first, bool)
     two = ~first
-    lam, vec = sla.eig(state_matrices(M, C, K, first))
-    # Uncoupled references: the second-order system with x_1 at its static response
-    # x_1 = -K_11^-1 (K_12 x_2 + C_12 x_2'), and the first-order equations alone.
-    K11 = K[np.ix_(first, first)]
-    C11 = C[np.ix_(first, first)]
-    S_k = np.linalg.solve(K11, K[np.ix_(first, two)])
-    S_c = np.linalg.solve(K11, C[np.ix_(first, two)])
-    M22 = M[np.ix_(two, two)] - C[np.ix_(two, first)] @ S_c
-    C22 = C[np.ix_(two, two)] - C[np.ix_(two, first)] @ S_k - K[np.ix_(two, first)] @ S_c
-    K22 = K[np.ix_(two, two)] - K[np.ix_(two, first)] @ S_k
-    condensed = sla.eigvals(state_matrices(M22, C22, K22))
-    alone = sla.eigvals(-np.linalg.solve(C11, K11))
-    reference = np.concatenate([condensed, alone])
-    is_first = np.concatenate([np.zeros(condensed.size, bool), np.ones(alone.size, bool)])
-    rows, cols = linear_sum_assignment(np.abs(lam[:, None] - reference[None, :]))
-    flags = np.zeros(lam.size, bool)
-    flags[rows] = is_first[cols]
+
+    def spectrum(factor):
+        return sla.eig(state_matrices(M, slowed(C, first, factor), K, first))
+
+    flags = track_first_order_roots(spectrum, int(first.sum()), lambda v: v.real)
+    lam, vec = spectrum(1.0)
     x = displacements(vec, first)
     tol = 1e-9 * max(1.0, np.abs(lam).max())
     keep = lam.imag > tol
