@@ -231,12 +231,9 @@ class RotorModel:
         return np.stack([w, w * self.beam.r], axis=-1)
 
     def disk_airload_jacobians(self, q, qd, qdd, psi, op):
-        """``d(disk_airloads)/dx`` for x in q, qd, qdd: (..., 2, n_dof) each, exact."""
-        if self.lag is not None:
-            raise NotImplementedError("disk airload Jacobians with aerodynamic lag states")
-        z, dz = self.beam._linearization_inputs(q, qd, qdd)
-        air = self._linear_airloads(z, self.pitch(psi, op), psi, op)
-        return nodal_jacobians(lambda zz: self._disk_density(zz, psi, op, air), z, dz)
+        """``d(disk_airloads)/dx`` for x in q, qd, qdd: (..., 2, n_states) each, exact."""
+        return self._density_jacobians(self._disk_density, q, qd, qdd, psi, op,
+                                       ("q", "qd", "qdd"))  # fmt: skip
 
     # --- section loads ------------------------------------------------------------------
     def airloads(self, z, ang, angd, angdd, psi, op, lag=None):
@@ -590,15 +587,24 @@ class RotorModel:
         (:meth:`_linear_airloads`), assembled through the shape functions; with lag states
         their columns come from the derivatives with respect to the nodal lag states.
         """
+        return self._density_jacobians(self._load_density, q, qd, qdd, psi, op, wrt)
+
+    def _density_jacobians(self, density, q, qd, qdd, psi, op, wrt):
+        """Exact Jacobians (..., c, n_states) of ``sum_nodes density(z, psi, op, air, lag)``.
+
+        The nodal kinematics by :func:`~rotorlab.structure.linearize.nodal_jacobians`; the
+        lag-state columns from forward-mode derivatives with respect to the nodal lag
+        states, through the spanwise functions.
+        """
         if self.lag is None:
             z, dz = self.beam._linearization_inputs(q, qd, qdd)
             air = self._linear_airloads(z, self.pitch(psi, op), psi, op)
-            return nodal_jacobians(lambda zz: self._load_density(zz, psi, op, air), z, dz, wrt)
+            return nodal_jacobians(lambda zz: density(zz, psi, op, air), z, dz, wrt)
         lay, n = self.lag, self.beam.n_dof
         lag = self._nodal_lag(q)
         z, dz = self.beam._linearization_inputs(*(self._split(a)[0] for a in (q, qd, qdd)))
         air = self._linear_airloads(z, self.pitch(psi, op), psi, op, lag)
-        modal = nodal_jacobians(lambda zz: self._load_density(zz, psi, op, air, lag), z, dz, wrt)
+        modal = nodal_jacobians(lambda zz: density(zz, psi, op, air, lag), z, dz, wrt)
         out = {}
         for k in wrt:
             extra = np.zeros((*np.shape(modal[k])[:-1], lay.size))
@@ -607,14 +613,14 @@ class RotorModel:
         if "q" in wrt:
             names = [f"lag{i}" for i in range(lay.n_terms)]
             dens = dual_derivatives(
-                lambda lz: self._load_density(z, psi, op, air, tuple(lz[m] for m in names)),
+                lambda lz: density(z, psi, op, air, tuple(lz[m] for m in names)),
                 dict(zip(names, lag, strict=True)),
                 names,
             )
             P = lay.per_term
             for i, name in enumerate(names):
                 if isinstance(dens, Dual) and name in dens.d:
-                    d = np.swapaxes(dens.derivative(name), -1, -2)  # (..., 6, nodes)
+                    d = np.swapaxes(dens.derivative(name), -1, -2)  # (..., c, nodes)
                     out["q"][..., n + i * P : n + (i + 1) * P] += d @ lay.phi
         return out
 

@@ -291,5 +291,6 @@ def test_unsteady_aero_option_reaches_trim_and_stability(capsys):
     case = json.loads(capsys.readouterr().out)["cases"][0]
     assert case["aero"] == "unsteady" and case["lag_state_roots"] == 24
     assert main(["stability", *base, "--aero", "unsteady", "--method", "mbc",
-                 "--inflow-dynamics", "pitt-peters"]) == 2  # fmt: skip
-    assert "--aero unsteady" in capsys.readouterr().err
+                 "--inflow-dynamics", "pitt-peters"]) == 0  # fmt: skip
+    case = json.loads(capsys.readouterr().out)["cases"][0]
+    assert case["dynamic_inflow"] and case["inflow_modes"] and case["lag_state_roots"] > 0

@@ -236,3 +236,35 @@ def test_floquet_with_lag_states_finds_the_blade_modes_that_mbc_finds():
         spread = [x.real_part_per_s for x in same]
         margin = 0.5 * (max(spread) - min(spread)) + 0.1 * abs(coll.real_part_per_s)
         assert min(spread) - margin <= m.real_part_per_s <= max(spread) + margin
+
+
+def test_instant_lag_states_with_dynamic_inflow_are_quasi_steady():
+    # Exponents 1000 times Wagner's: the states follow the downwash within microseconds,
+    # so the rotor with lag states and Pitt-Peters inflow (MBC) has the quasi-steady
+    # rotor's modes and inflow roots (the lift deficiency at k / e ~ 1e-5 is gone).  In
+    # hover, where the multiblade system is time-invariant and MBC exact: in forward
+    # flight the constant-coefficient approximation of the system with lag states is not
+    # that of the system without them (the average of a product of periodic terms), so
+    # the cyclic and differential modes differ there by the approximation itself.
+    from rotorlab.aero.dynamic_inflow import PittPeters
+    from rotorlab.aero.unsteady import WagnerIndicial
+
+    fast = WagnerIndicial(A=WagnerIndicial().A, b=tuple(1e3 * e for e in WagnerIndicial().b))
+    out = {}
+    for name, aero in (("qs", AeroSettings()),
+                       ("fast", AeroSettings(section=IndicialGreenberg(indicial=fast, spanwise_terms=12)))):  # fmt: skip
+        tr = trim(load_rotor("bo105-baseline"), FlightCondition(advance_ratio=0.0),
+                  WindTunnelTrim(thrust=25000.0), structure=StructureSettings(3, 3, 2), aero=aero,
+                  settings=TrimSettings(harmonics=2))  # fmt: skip
+        out[name] = stability(tr, "mbc", dynamic_inflow=PittPeters())
+        assert out[name].time_invariant
+    assert out["fast"].extra["lag_state_roots"] > 0
+    for m in out["qs"].modes:
+        (same,) = [x for x in out["fast"].modes if (x.label, x.order, x.mbc) == (m.label, m.order, m.mbc)]
+        # 12 spanwise polynomials: the instant states are the projection of the downwash
+        # (0.3 % on the lag-3 real part, 0.02 % on flap 1's)
+        assert same.real_part_per_s == pytest.approx(m.real_part_per_s, rel=5e-3, abs=1e-4)
+        assert same.frequency_per_rev == pytest.approx(m.frequency_per_rev, rel=5e-4, abs=1e-4)
+    qs_inflow = sorted(r["real_part_per_s"] for r in out["qs"].extra["inflow_modes"])
+    fast_inflow = sorted(r["real_part_per_s"] for r in out["fast"].extra["inflow_modes"])
+    np.testing.assert_allclose(fast_inflow, qs_inflow, rtol=1e-3)

@@ -227,11 +227,6 @@ def stability(
     settings = settings or StabilitySettings()
     t0 = time.perf_counter()
     model = trim_result.model
-    if dynamic_inflow is not None and model.lag is not None:
-        raise ValueError(
-            "dynamic inflow is not coupled with the unsteady section model's lag states "
-            "yet: use the quasi-steady section (aero quasi-steady) or the frozen inflow"
-        )
     om = model.omega
     n = model.beam.n_dof
     ns = model.n_states
@@ -333,17 +328,19 @@ def stability(
         Mg, Cg, Kg = periodic_matrices(trim_result, grid)
         MF, CF, KF = averaged_fixed_frame(Mg, Cg, Kg, grid, nb, om)
         names = coordinate_names(nb)
-        if first is not None:
+        if first is not None and dynamic_inflow is None:
             lam_all, vec_all, lag_flags = _blockwise_eigen(MF, CF, KF, names, ns, first)
             lag_roots = int(np.count_nonzero(lag_flags))
             lam_all, vec_all = lam_all[~lag_flags], vec_all[:, ~lag_flags]
             vec_all = vec_all.reshape(len(names), ns, -1)[:, :n].reshape(len(names) * n, -1)
         elif dynamic_inflow is None:
             lam_all, vec_all = _blockwise_eigen(MF, CF, KF, names, n)
-        else:
-            lam_all, vec_all, inflow_modes = _with_dynamic_inflow(
+        if dynamic_inflow is not None:
+            lam_all, vec_all, inflow_modes, lag_roots = _with_dynamic_inflow(
                 state, dynamic_inflow, grid, MF, CF, KF, names
             )
+            if first is not None:
+                vec_all = vec_all.reshape(len(names), ns, -1)[:, :n].reshape(len(names) * n, -1)
         entries, whirl = [], []
         for k in range(lam_all.size):
             if dynamic_inflow is not None and inflow_modes[k]:
@@ -386,7 +383,7 @@ def _with_dynamic_inflow(state, model_choice, grid, MF, CF, KF, names):
     sensitivities of the disk airloads ``[C_T, C_c, C_s]``).
     """
     model, op = state.model, state.op
-    om, nb, n = model.omega, model.n_blades, model.beam.n_dof
+    om, nb, n = model.omega, model.n_blades, model.n_states
     R, rho = model.radius, model.rho
     x, xd, xdd = state.hb.samples(om, grid)
     S = grid.size
@@ -432,33 +429,51 @@ def _with_dynamic_inflow(state, model_choice, grid, MF, CF, KF, names):
         float(op.advance_ratio), float(np.real(op.uniform_inflow)), float(np.real(op.lambda_i))
     )
     Linv = np.linalg.inv(L)
-    Minv = np.linalg.inv(MF)
-    # Q'' = -M_F^-1 (C_F Q' + K_F Q + E l)
-    aq, aqd, al = -Minv @ KF, -Minv @ CF, -Minv @ E
-    # l' = Omega M_I^-1 [-L^-1 l + G_q Q + G_qd Q' + G_qdd Q'' + G_l l]
+    # Rotor states Y = [Q_2, Q_2', Q_1] (second-order coordinates, their rates, first-order
+    # ones: the lag states, none with quasi-steady sections) and the highest derivatives
+    # H = [Q_2'', Q_1'] = -E_b^-1 (K_F Q + C_F,2 Q_2' + E l),  E_b = [M_F,2, C_F,1].
+    first = np.tile(model.first_order, nb)
+    two = ~first
+    n2, n1 = int(two.sum()), int(first.sum())
+    E_b = np.concatenate([MF[:, two], CF[:, first]], axis=1)
+    rhs = np.concatenate([KF[:, two], CF[:, two], KF[:, first], E], axis=1)
+    h = -np.linalg.solve(E_b, rhs)  # columns: Q_2, Q_2', Q_1, l
+    # l' = Omega M_I^-1 [-L^-1 l + G_q Q + G_qd Q' + G_qdd Q'' + G_l l]; the disk airloads
+    # depend on the lag states, not on their rates, so G_qd's and G_qdd's lag columns vanish.
+    G_y = np.concatenate([G["q"][:, two], G["qd"][:, two], G["q"][:, first]], axis=1)
+    G_h = np.concatenate([G["qdd"][:, two], G["qd"][:, first]], axis=1)
+    ny = 2 * n2 + n1
     MIi = np.linalg.inv(MI) * om
-    lq = MIi @ (G["q"] + G["qdd"] @ aq)
-    lqd = MIi @ (G["qd"] + G["qdd"] @ aqd)
-    ll = MIi @ (-Linv + G_l + G["qdd"] @ al)
-    A = np.block(
-        [
-            [np.zeros((NQ, NQ)), np.eye(NQ), np.zeros((NQ, 3))],
-            [aq, aqd, al],
-            [lq, lqd, ll],
-        ]
-    )
+    l_y = MIi @ (G_y + G_h @ h[:, :ny])
+    ll = MIi @ (-Linv + G_l + G_h @ h[:, ny:])
+    top = np.zeros((n2, ny + 3))
+    top[:, n2 : 2 * n2] = np.eye(n2)
+    A = np.block([[top], [h], [l_y, ll]])
     w, V = np.linalg.eig(A)
     # Which roots are the inflow's?  Match (optimal assignment, distance in the complex
     # plane) the coupled roots to the uncoupled ones: the frozen-inflow rotor and the
-    # inflow states alone.
-    blade_only = np.block([[np.zeros((NQ, NQ)), np.eye(NQ)], [aq, aqd]])
-    uncoupled = np.concatenate([np.linalg.eigvals(blade_only), np.linalg.eigvals(ll)])
-    is_inflow = np.concatenate([np.zeros(2 * NQ, bool), np.ones(3, bool)])
+    # inflow states alone.  With lag states, theirs are flagged on the frozen-inflow rotor
+    # (continuation, ``track_first_order_roots``) and carried over the same way.
+    lam_b = np.linalg.eigvals(A[:ny, :ny])
+    lag_b = np.zeros(lam_b.size, bool)
+    if n1:
+
+        def spectrum(factor):
+            return np.linalg.eig(state_matrices(MF, slowed(CF, first, factor), KF, first))
+
+        lag_b = track_first_order_roots(spectrum, n1, lambda v: v.real)
+        lam_b = spectrum(1.0)[0]  # the same call as the tracking's last: the same order
+    uncoupled = np.concatenate([lam_b, np.linalg.eigvals(ll)])
+    kind = np.concatenate([np.where(lag_b, 2, 0), np.ones(3, int)])  # 0 blade, 1 inflow, 2 lag
     rows, cols = linear_sum_assignment(np.abs(w[:, None] - uncoupled[None, :]))
-    flags_all = np.zeros(w.size, bool)
-    flags_all[rows] = is_inflow[cols]
-    keep = w.imag >= -1e-9 * max(1.0, np.abs(w).max())
-    return w[keep], V[:NQ, keep], flags_all[keep]
+    kind_all = np.zeros(w.size, int)
+    kind_all[rows] = kind[cols]
+    keep = (w.imag >= -1e-9 * max(1.0, np.abs(w).max())) & (kind_all != 2)
+    x = np.zeros((NQ, w.size), dtype=complex)  # the coordinates [Q_2, Q_1] of each vector
+    x[two] = V[:n2]
+    x[first] = V[2 * n2 : ny]
+    return w[keep], x[:, keep], kind_all[keep] == 1, int(np.count_nonzero(
+        (kind_all == 2) & (w.imag >= -1e-9 * max(1.0, np.abs(w).max()))))  # fmt: skip
 
 
 def _resolve_frequencies(fl, avg, om, Mbar, n):

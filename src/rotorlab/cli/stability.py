@@ -91,9 +91,6 @@ def run(args) -> int:
         if args.method != "mbc":
             o.fail("--inflow-dynamics pitt-peters is coupled in the multiblade system: "
                  "use --method mbc")  # fmt: skip
-        if args.aero != "quasi-steady":
-            o.fail(f"--inflow-dynamics pitt-peters is not coupled with --aero {args.aero}'s lag "
-                   "states yet: use --aero quasi-steady, or the frozen inflow")  # fmt: skip
         from ..aero.dynamic_inflow import PittPeters
 
         dynamic = PittPeters()
