@@ -31,7 +31,7 @@ from .aero.airfoils import airfoil_model
 from .aero.greenberg import QuasiSteadyGreenberg, section_load_derivatives, section_loads
 from .aero.inflow import ConstantInflow, LinearInflow, TabulatedInflow, UniformInflow
 from .aero.tiploss import EffectiveRadius, PrandtlTipLoss
-from .aero.unsteady import IndicialGreenberg, angle_offset, lag_rates, normal_velocity
+from .aero.unsteady import IndicialGreenberg, section_angle_offset, section_lag_rates
 from .definition import RotorDefinition
 from .lag_states import LagStateLayout, lag_state_layout
 from .operating_point import OperatingPoint
@@ -249,21 +249,18 @@ class RotorModel:
         return self._section_loads(inputs, self._lift_factor(lam))
 
     def _angle_offset(self, lag, ut, up, ang, angd):
-        """Indicial ``Delta alpha`` (rad) at every node, zero off the aerodynamic span."""
-        b = 0.5 * self.chord
-        u = np.sqrt(ut * ut + up * up + _U_FLOOR * _U_FLOOR)
-        w = normal_velocity(ut, up, ang, angd, b)
-        return angle_offset(self.aero.section, lag, w, u) * self.lag.mask
+        """Indicial ``Delta alpha`` (rad, :func:`section_angle_offset`), zero off the aerodynamic span."""
+        offset = section_angle_offset(self.aero.section, lag, ut, up, ang, angd, 0.5 * self.chord,
+                                      _U_FLOOR)  # fmt: skip
+        return offset * self.lag.mask
 
     def _lag_rates(self, z, pitch, psi, op, lag):
         """``g_i = dx_i/dt`` (tuple of nodal arrays, m/s^2) of the lag states ``lag``."""
         lam, lam_rate = self.inflow_ratio(psi, op)
         ang, angd, _ = self.beam.total_pitch(z, pitch)
         ut, up, _, _ = self._velocities(z, psi, op, lam, lam_rate)
-        b = 0.5 * self.chord
-        u = np.sqrt(ut * ut + up * up + _U_FLOOR * _U_FLOOR)
-        w = normal_velocity(ut, up, ang, angd, b)
-        return lag_rates(self.aero.section, lag, w, u, b, self.sound_speed)
+        return section_lag_rates(self.aero.section, lag, ut, up, ang, angd, 0.5 * self.chord,
+                                 self.sound_speed, _U_FLOOR)  # fmt: skip
 
     def _lift_factor(self, lam):
         tl = self.aero.tip_loss

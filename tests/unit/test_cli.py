@@ -293,4 +293,4 @@ def test_unsteady_aero_option_reaches_trim_and_stability(capsys):
     assert main(["stability", *base, "--aero", "unsteady", "--method", "mbc",
                  "--inflow-dynamics", "pitt-peters"]) == 0  # fmt: skip
     case = json.loads(capsys.readouterr().out)["cases"][0]
-    assert case["dynamic_inflow"] and case["inflow_modes"] and case["lag_state_roots"] > 0
+    assert case["dynamic_inflow"] and case["inflow_modes"] and case["lag_state_roots"] == 4 * 24

@@ -149,3 +149,33 @@ def test_the_docs_tables_are_the_scripts_output(capsys):
     page = (root / "docs" / "aerodynamics.md").read_text(encoding="utf-8")
     for line in capsys.readouterr().out.splitlines():
         assert line in page, line
+
+
+@pytest.mark.parametrize("theta_deg", [0.0, 6.0])
+@pytest.mark.parametrize("reverse", [False, True], ids=["forward", "reverse"])
+def test_frozen_states_halve_an_angle_step_in_forward_and_reverse_flow(theta_deg, reverse):
+    # Wagner's phi(0) = 1 - sum A = 1/2: a sudden change of the angle of attack, the lag
+    # states not yet moved, reaches the lift half-way, whichever way the air passes the
+    # section (reverse flow: U_T < 0, the quasi-steady angle near 180 deg); the lag acts on
+    # the normal velocity, d w = U cos(alpha) d alpha, turned back into an angle with
+    # cos(alpha), so the step response is 1 - sum A cos^2(alpha): 1/2 to second order in
+    # the angle (it was 1 + sum A = 1.5 in reverse flow before the cos factor).
+    from rotorlab.aero.greenberg import inflow_angle
+    from rotorlab.aero.unsteady import IndicialGreenberg, normal_velocity, section_angle_offset
+
+    model = IndicialGreenberg()
+    u_t, u_p, b = (-60.0 if reverse else 150.0), 4.0, 0.135
+    theta = np.radians(theta_deg)
+    w0 = normal_velocity(u_t, u_p, theta, 0.0, b)
+    lag = (w0, w0, w0)  # states settled at theta
+
+    def effective(th):
+        u = np.hypot(u_t, u_p)
+        alpha = th - inflow_angle(u_t, u_p, np.sqrt(u * u + 1e-6))
+        return alpha + section_angle_offset(model, lag, u_t, u_p, th, 0.0, b)
+
+    h = 1e-6
+    slope = (effective(theta + h) - effective(theta - h)) / (2 * h)
+    alpha = effective(theta)
+    assert slope == pytest.approx(1 - sum(model.indicial.A) * np.cos(alpha) ** 2, rel=1e-6)
+    assert slope == pytest.approx(0.5, abs=0.02)

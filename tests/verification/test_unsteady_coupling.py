@@ -268,3 +268,36 @@ def test_instant_lag_states_with_dynamic_inflow_are_quasi_steady():
     qs_inflow = sorted(r["real_part_per_s"] for r in out["qs"].extra["inflow_modes"])
     fast_inflow = sorted(r["real_part_per_s"] for r in out["fast"].extra["inflow_modes"])
     np.testing.assert_allclose(fast_inflow, qs_inflow, rtol=1e-3)
+
+
+@pytest.mark.slow
+def test_floquet_keeps_the_flap_root_when_a_lag_state_is_slow():
+    # A wide chord (0.5 m on R = 5 m) and aerodynamic nodes from 0.09 m: the slowest lag
+    # root (U e_1 / b at the innermost node) is slower than the flap mode's decay, and the
+    # Floquet path once took it for flap 1 (-0.008/rev against -0.510) with the
+    # continuation started at a fixed factor.  Reference: MBC at mu = 0.02, which for
+    # this blade agrees with the hover closed form to 1e-4 (review of the lag states).
+    chord = 0.5
+    mass = 1.225 * A * chord * R**4 / (GAMMA * R**3 / 3)
+    rotor = rigid_hinged_blade(R, OMEGA, mass, chord, A, name="wide-rigid-flap",
+                               root=f"offset = 0.0, lag_spring = {0.25 * OMEGA**2 * mass * R**3 / 3}")  # fmt: skip
+    section = IndicialGreenberg(compressible=False, spanwise_terms=None, noncirculatory=False,
+                                pitch_rate_downwash=False)  # fmt: skip
+    coarse = StructureSettings(n_flap=0, n_lag=0, n_torsion=0, max_segment_fraction=0.25,
+                               points_per_segment=4)  # fmt: skip
+    model = RotorModel(
+        rotor,
+        structure=coarse,
+        aero=AeroSettings(section=section, tip_loss=None, compressibility=None),
+        inflow=ConstantInflow(0.0),
+    )
+    basis = FourierBasis(1, 8)
+    hb = HarmonicBalanceResult(np.zeros((basis.n_coefficients, model.n_states)), np.zeros(0),
+                               basis, success=True, message="rest", nit=0, nfev=0, njev=0,
+                               residual_norm=0.0)  # fmt: skip
+    state = PeriodicState(model, OperatingPoint(lambda_i=0.0, advance_ratio=0.02), hb, 0.02)
+    (fl,) = [m for m in stability(state, "floquet").modes if m.label == "flap"]
+    mbc = next(m for m in stability(state, "mbc").modes
+               if m.label == "flap" and m.mbc == "collective")  # fmt: skip
+    assert fl.real_part_per_rev == pytest.approx(mbc.real_part_per_rev, rel=1e-3)
+    assert fl.frequency_per_rev == pytest.approx(mbc.frequency_per_rev, rel=1e-3)

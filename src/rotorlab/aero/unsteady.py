@@ -138,12 +138,17 @@ class IndicialGreenberg:
     ``w_e = (1 - sum A_i) w + sum A_i x_i`` (the state-space Duhamel integral of
     ``WagnerIndicial``), entered as the angle offset
 
-        Delta alpha = (w_e - w) / U = sum_i A_i (x_i - w) / U
+        Delta alpha = (w_e - w) u_c / U^2 = sum_i A_i (x_i - w) u_c / U^2
 
-    added to the quasi-steady angle of attack, so the airfoil tables (stall included)
-    are read at ``alpha + Delta alpha`` and a steady section (``x_i = w``) is exactly the
-    quasi-steady one.  The non-circulatory terms stay Greenberg's (incompressible
-    apparent mass; Leishman & Beddoes's compressible impulsive terms are not modelled).
+    (``u_c = U_T cos Theta + U_P sin Theta`` the chordwise velocity, ``u_c / U = cos
+    alpha``: the lag of the downwash as a lag of the angle, of the right sign in reverse
+    flow) added to the quasi-steady angle of attack, so the airfoil tables (stall
+    included) are read at ``alpha + Delta alpha`` and a steady section (``x_i = w``) is
+    exactly the quasi-steady one.  The amplitudes are Wagner's (``phi(0) = 1/2``, the
+    incompressible impulsive response), not Leishman & Beddoes's compressible ones (0.3,
+    0.7 with ``phi_c(0) = 0`` beside a separate impulsive part): a hybrid that is theirs
+    only in the Mach scaling of the exponents, fair at the low Mach numbers where the
+    two agree.  The non-circulatory terms stay Greenberg's incompressible apparent mass.
 
     Attributes
     ----------
@@ -208,11 +213,37 @@ def lag_rates(model: IndicialGreenberg, lag, w, u, semichord, sound_speed):
 
 
 def angle_offset(model: IndicialGreenberg, lag, w, u):
-    """``Delta alpha = sum_i A_i (x_i - w) / U`` (rad): effective minus quasi-steady angle."""
+    """``sum_i A_i (x_i - w) / U`` (rad): the effective minus the quasi-steady angle at small angles."""
     total = 0.0
     for a, x in zip(model.indicial.A, lag, strict=True):
         total = total + a * (x - w)
     return total / u
+
+
+def section_angle_offset(model: IndicialGreenberg, lag, ut, up, theta, theta_dot, semichord,
+                         u_floor=1e-3):  # fmt: skip
+    """``Delta alpha`` (rad) of a section from its lag states ``lag`` (a tuple, m/s).
+
+    ``angle_offset`` of the lagged ``w`` (:func:`normal_velocity`; without the pitch-rate
+    downwash no ``b Theta_dot``) times ``u_c / U``, ``u_c = U_T cos Theta + U_P sin Theta``
+    the chordwise velocity: ``w`` grows with the angle as ``U cos alpha``, so the downwash
+    lag becomes an angle lag of the same sign through reverse flow (``cos alpha < 0``)
+    and fades where the stream is broadside; ``u_c / U = 1`` to second order in the angle.
+    ``U = sqrt(U_T^2 + U_P^2 + u_floor^2)`` as in ``section_loads``.
+    """
+    u = np.sqrt(ut * ut + up * up + u_floor * u_floor)
+    rate = theta_dot if model.pitch_rate_downwash else 0.0 * theta_dot
+    w = normal_velocity(ut, up, theta, rate, semichord)
+    return angle_offset(model, lag, w, u) * (ut * np.cos(theta) + up * np.sin(theta)) / u
+
+
+def section_lag_rates(model: IndicialGreenberg, lag, ut, up, theta, theta_dot, semichord,
+                      sound_speed, u_floor=1e-3) -> tuple:  # fmt: skip
+    """:func:`lag_rates` of a section (m/s^2, a tuple), ``w`` and ``U`` as in :func:`section_angle_offset`."""
+    u = np.sqrt(ut * ut + up * up + u_floor * u_floor)
+    rate = theta_dot if model.pitch_rate_downwash else 0.0 * theta_dot
+    w = normal_velocity(ut, up, theta, rate, semichord)
+    return lag_rates(model, lag, w, u, semichord, sound_speed)
 
 
 def fit_states(n_states: int = 3, k_min: float = 0.005, k_max: float = 2.0, n: int = 300):

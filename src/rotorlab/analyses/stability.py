@@ -212,7 +212,8 @@ def stability(
     With aerodynamic lag states (``IndicialGreenberg``) the linearized system is of mixed
     order; its roots that belong to the lag states (matched to those of the lag
     equations alone, :func:`rotorlab.solvers.eigen.mixed_eigen`) are not modes of the
-    blade and are left out, their count in ``extra["lag_state_roots"]``.
+    blade and are left out, their count (conjugates included: one per lag state) in
+    ``extra["lag_state_roots"]``.
     """
     if dynamic_inflow is not None and method != "mbc":
         raise ValueError("dynamic inflow is coupled in the multiblade system: use method='mbc'")
@@ -269,7 +270,7 @@ def stability(
         avg = mixed_eigen(Mfull, Cbar, Kbar, first)
         if invariant:
             keep = ~avg.first_order_root
-            lag_roots = int(np.count_nonzero(avg.first_order_root))
+            lag_roots = int(np.count_nonzero(first))
             entries = [(avg.eigenvalues[k], avg.vectors[:n, k]) for k in np.flatnonzero(keep)]
         else:
             if settings.exact_coefficients:
@@ -330,16 +331,17 @@ def stability(
         names = coordinate_names(nb)
         if first is not None and dynamic_inflow is None:
             lam_all, vec_all, lag_flags = _blockwise_eigen(MF, CF, KF, names, ns, first)
-            lag_roots = int(np.count_nonzero(lag_flags))
+            lag_roots = int(np.count_nonzero(first)) * nb
             lam_all, vec_all = lam_all[~lag_flags], vec_all[:, ~lag_flags]
             vec_all = vec_all.reshape(len(names), ns, -1)[:, :n].reshape(len(names) * n, -1)
         elif dynamic_inflow is None:
             lam_all, vec_all = _blockwise_eigen(MF, CF, KF, names, n)
         if dynamic_inflow is not None:
-            lam_all, vec_all, inflow_modes, lag_roots = _with_dynamic_inflow(
+            lam_all, vec_all, inflow_modes, _ = _with_dynamic_inflow(
                 state, dynamic_inflow, grid, MF, CF, KF, names
             )
             if first is not None:
+                lag_roots = int(np.count_nonzero(first)) * nb
                 vec_all = vec_all.reshape(len(names), ns, -1)[:, :n].reshape(len(names) * n, -1)
         entries, whirl = [], []
         for k in range(lam_all.size):
@@ -461,8 +463,7 @@ def _with_dynamic_inflow(state, model_choice, grid, MF, CF, KF, names):
         def spectrum(factor):
             return np.linalg.eig(state_matrices(MF, slowed(CF, first, factor), KF, first))
 
-        lag_b = track_first_order_roots(spectrum, n1, lambda v: v.real)
-        lam_b = spectrum(1.0)[0]  # the same call as the tracking's last: the same order
+        lag_b, lam_b, _ = track_first_order_roots(spectrum, n1, lambda v: v.real)
     uncoupled = np.concatenate([lam_b, np.linalg.eigvals(ll)])
     kind = np.concatenate([np.where(lag_b, 2, 0), np.ones(3, int)])  # 0 blade, 1 inflow, 2 lag
     rows, cols = linear_sum_assignment(np.abs(w[:, None] - uncoupled[None, :]))
@@ -472,8 +473,7 @@ def _with_dynamic_inflow(state, model_choice, grid, MF, CF, KF, names):
     x = np.zeros((NQ, w.size), dtype=complex)  # the coordinates [Q_2, Q_1] of each vector
     x[two] = V[:n2]
     x[first] = V[2 * n2 : ny]
-    return w[keep], x[:, keep], kind_all[keep] == 1, int(np.count_nonzero(
-        (kind_all == 2) & (w.imag >= -1e-9 * max(1.0, np.abs(w).max()))))  # fmt: skip
+    return w[keep], x[:, keep], kind_all[keep] == 1, int(np.count_nonzero(kind_all == 2))
 
 
 def _resolve_frequencies(fl, avg, om, Mbar, n):
@@ -520,15 +520,21 @@ def _floquet_with_lag_states(coefficients, settings, avg, averaged, first, om, n
     the lag equations are made fast (their rates' columns of ``C`` scaled down,
     :func:`rotorlab.solvers.eigen.track_first_order_roots`: there they are the smallest
     multipliers, about 0); the others are the blade's, each exponent on the 1/rev branch of
-    the averaged mode (``avg``, lag roots flagged) it resembles most.  The path starts at
-    the factor 0.05, where the slowest lag root of the bundled rotors has a multiplier
-    below 1e-8 and the most damped blade mode one above 1e-3, and each monodromy takes
-    the steps its own fastest averaged root needs (``averaged``: the azimuth-averaged
-    ``M, C, K``).  Returns the entries, the count left out (one per conjugate pair) and
-    the steps per revolution.
+    the averaged mode (``avg``, lag roots flagged) it resembles most.  The path starts
+    where the slowest lag root, scaled as ``1/factor``, decays 25 e-folds per revolution
+    faster than the most damped blade mode of the averaged system (at most 0.05, at
+    least 1e-3): there the lag multipliers are the smallest by a factor ``e^-25``
+    whatever the blade (an inboard node at small radius has a slow lag root).  Each
+    monodromy takes the steps its own fastest averaged root needs (``averaged``: the
+    azimuth-averaged ``M, C, K``).  Returns the entries, the count left out (one per
+    conjugate pair) and the steps per revolution.
     """
     period = 2 * np.pi / om
     M0, C0, K0 = averaged
+    rate = -avg.eigenvalues.real
+    slowest_lag = rate[avg.first_order_root].min()
+    fastest_blade = max(rate[~avg.first_order_root].max(), 0.0)
+    start = float(np.clip(slowest_lag / (fastest_blade + 25.0 / period), 1e-3, 0.05))
     steps = {}
 
     def spectrum(factor):
@@ -542,14 +548,14 @@ def _floquet_with_lag_states(coefficients, settings, avg, averaged, first, om, n
         phi, steps[factor] = settings.integrator.monodromy(A, period, fast)
         return np.linalg.eig(phi)
 
-    flags = track_first_order_roots(spectrum, int(np.count_nonzero(first)), np.abs,
-                                    steps=12, start=0.05)  # fmt: skip
-    lam, vec = spectrum(1.0)
+    n_steps = int(np.ceil(12 * np.log(1 / start) / np.log(20)))  # 12 from 0.05
+    flags, lam, vec = track_first_order_roots(spectrum, int(np.count_nonzero(first)), np.abs,
+                                              steps=n_steps, start=start)  # fmt: skip
     keep = ~flags
     fl = FloquetResult(None, lam[keep], np.log(lam[keep].astype(complex)) / period, vec[:, keep])
     blade = ~avg.first_order_root
     blade_avg = _Averaged(avg.eigenvalues[blade], avg.vectors[:n, blade])
-    left_out = int(np.count_nonzero(flags & (lam.imag >= -1e-12)))
+    left_out = int(np.count_nonzero(flags))
     return _resolve_by_assignment(fl, blade_avg, om, Mbar, n), left_out, steps[1.0]
 
 

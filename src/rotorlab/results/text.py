@@ -147,8 +147,8 @@ def format_stability(res, n_modes: int = 12, max_frequency: float = float("inf")
         )
     lag_roots = res.extra.get("lag_state_roots")
     if lag_roots:
-        lines.append(f"  ({lag_roots} roots of the aerodynamic lag states left out: "
-                     "not modes of the blade)")  # fmt: skip
+        lines.append(f"  ({lag_roots} roots of the aerodynamic lag states, one per state, left "
+                     "out: not modes of the blade)")  # fmt: skip
     if res.method == "mbc" and res.advance_ratio > 0:
         lines.append(
             "  note: MBC averages the periodic terms out (constant coefficients); in forward "

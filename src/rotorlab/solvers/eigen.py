@@ -93,7 +93,7 @@ def slowed(C, first, factor):
 
 
 def track_first_order_roots(spectrum, n_first: int, smallest, steps: int = 16,
-                            start: float = 1e-3) -> np.ndarray:  # fmt: skip
+                            start: float = 1e-3) -> tuple:  # fmt: skip
     """Flag which roots of a mixed-order system belong to its first-order coordinates.
 
     Continuation in the factor ``s`` on the first-order rates (:func:`slowed`) from
@@ -104,8 +104,8 @@ def track_first_order_roots(spectrum, n_first: int, smallest, steps: int = 16,
     even where eigenvalues pass close to each other.
 
     ``spectrum(s) -> (values (m,), vectors (m, m))`` of the state matrix (or the
-    monodromy) at factor ``s``.  Returns the flags (m,) of the last step's roots, in its
-    order.
+    monodromy) at factor ``s``.  Returns the last step's (``s = 1``) flags (m,), values
+    and vectors, in its order.
     """
     from scipy.optimize import linear_sum_assignment
 
@@ -120,7 +120,7 @@ def track_first_order_roots(spectrum, n_first: int, smallest, steps: int = 16,
         new = np.zeros(values.size, bool)
         new[cols] = flags[rows]
         flags, prev = new, vectors
-    return flags
+    return flags, values, vectors
 
 
 @dataclass(frozen=True)
@@ -154,8 +154,7 @@ def mixed_eigen(M, C, K, first) -> MixedEigen:
     def spectrum(factor):
         return sla.eig(state_matrices(M, slowed(C, first, factor), K, first))
 
-    flags = track_first_order_roots(spectrum, int(first.sum()), lambda v: v.real)
-    lam, vec = spectrum(1.0)
+    flags, lam, vec = track_first_order_roots(spectrum, int(first.sum()), lambda v: v.real)
     x = displacements(vec, first)
     tol = 1e-9 * max(1.0, np.abs(lam).max())
     keep = lam.imag > tol
