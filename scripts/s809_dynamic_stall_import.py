@@ -1,10 +1,11 @@
 """Regenerate the bundled S809 static polar and dynamic-stall loops from a snapshot holding them.
 
-The Ohio State University wind-tunnel measurements of the S809 airfoil, static and
-pitching (Ramsay, Hoffman & Gregorek, NREL/TP-442-7817, 1995), are distributed with
-OpenFAST's unsteady-aerodynamics certification tests (public repository OpenFAST/openfast,
-Apache-2.0 licence, ``CertTest/Wind/UA_Tests`` at commit a2961ba; used in Damiani, Hayman &
-Jonkman, AIAA 2016-1007).  Only measured numbers and the test conditions are taken, no
+S809 wind-tunnel measurements, static and pitching, are distributed with OpenFAST's
+unsteady-aerodynamics certification tests (public repository OpenFAST/openfast, Apache-2.0
+licence, ``CertTest/Wind/UA_Tests`` at commit a2961ba; used in Damiani, Hayman & Jonkman,
+AIAA 2016-1007).  The files do not name their source; the case names and conditions (clean,
+10-deg amplitude, 0.6 and 1.2 Hz, Re = 1e6, chord 0.457 m) are those of the Ohio State
+University tests (Ramsay, Hoffman & Gregorek, NREL/TP-442-7817, 1995).  Only measured numbers and the test conditions are taken, no
 code.  This script reads a git snapshot of that repository and writes, under
 ``src/rotorlab/data/validation/``:
 
@@ -50,15 +51,16 @@ def main(argv=None) -> int:
     source = (f"As distributed in the public repository OpenFAST/openfast (Apache-2.0), commit "
               f"{a.commit}, {BASE}")  # fmt: skip
     polar = _show(a.git_dir, a.commit, f"{BASE}/S809_AD15.dat").splitlines()
-    start = next(i for i, ln in enumerate(polar) if "NumAlf" in ln) + 2
+    start = next(i for i, ln in enumerate(polar) if "NumAlf" in ln) + 1
     rows = []
     for ln in polar[start:]:
         parts = ln.split()
-        if len(parts) >= 4 and -20.2 <= float(parts[0]) <= 40.0:
+        if len(parts) >= 4 and not ln.lstrip().startswith("!") and -20.2 <= float(parts[0]) <= 40.0:
             rows.append(",".join(parts[:4]))
     (OUT / "s809-static.csv").write_text(
-        "# S809 static polar, Re = 1e6, Ohio State University wind tunnel (Ramsay, Hoffman &\n"
-        "# Gregorek, NREL/TP-442-7817, 1995): lift, drag and quarter-chord moment coefficients.\n"
+        "# S809 static polar, Re = 1e6: lift, drag and quarter-chord moment coefficients; by\n"
+        "# the conditions, the Ohio State University tests (Ramsay, Hoffman & Gregorek,\n"
+        "# NREL/TP-442-7817, 1995; the file does not name its source).\n"
         f"# {source}/S809_AD15.dat (the rows from -20.1 to 40 deg), copied unchanged by\n"
         "# scripts/s809_dynamic_stall_import.py.\n"
         "alpha_deg,cl,cd,cm\n" + "\n".join(rows) + "\n",
@@ -79,8 +81,9 @@ def main(argv=None) -> int:
             if len(parts) == 4:
                 lines.append(f"{case},{k},{','.join(parts)}")
     (OUT / "s809-dynamic-stall.csv").write_text(
-        "# S809 pitching about the quarter chord, clean, Re = 1e6, Ohio State University wind\n"
-        "# tunnel (Ramsay, Hoffman & Gregorek, NREL/TP-442-7817, 1995): measured angle of\n"
+        "# S809 pitching about the quarter chord, clean, Re = 1e6; by the case names and\n"
+        "# conditions the Ohio State University tests (Ramsay, Hoffman & Gregorek,\n"
+        "# NREL/TP-442-7817, 1995; the files do not name their source): measured angle of\n"
         "# attack, lift, pressure drag and quarter-chord moment, in time order over several\n"
         "# cycles (sample = index).  Conditions (the driver files): "
         + "; ".join(conditions) + ".\n"

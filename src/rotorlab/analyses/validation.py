@@ -35,6 +35,15 @@ DATASETS = {
         "NASA model-rotor inflow over the disk by laser velocimetry (Elliott et al. 1988, "
         "Hoad et al. 1989), mu = 0.15, 0.23, 0.35",
     ),
+    "s809-static": (
+        "s809-static.csv",
+        "S809 static polar, Re = 1e6 (Ohio State University tests by their conditions)",
+    ),
+    "s809-dynamic-stall": (
+        "s809-dynamic-stall.csv",
+        "S809 pitching about the quarter chord, mean 18.8 deg, amplitude 10.7 deg, 0.6 and "
+        "1.2 Hz, Re = 1e6: measured lift, pressure drag and moment loops",
+    ),
     "hart2-vortex-positions": (
         "hart2-vortex-positions.csv",
         "HART II tip-vortex centres by PIV in planes of constant y (hub frame, m), "
