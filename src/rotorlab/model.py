@@ -372,6 +372,28 @@ class RotorModel:
         ang = self.beam.total_pitch(z, self.pitch(psi, op))
         return z, self.airloads(z, *ang, psi, op, lag)
 
+    def section_angles(self, q, qd, qdd, psi, op):
+        """Angle of attack at every node and azimuth, rad: quasi-steady and effective, and Mach.
+
+        Returns ``(alpha, alpha_e, mach)``: the three-quarter-chord angle of the section
+        loads (``Theta - phi + b Theta_dot / U``; ``pi`` apart in reverse flow), the angle
+        the airfoil tables are read at (the same plus the indicial lag's ``Delta alpha``
+        with lag states), and ``U / a``; shapes ``psi.shape + (nodes,)``.
+        """
+        from .aero.greenberg import inflow_angle
+
+        lag = self._nodal_lag(q)
+        z = self.beam._kinematics(*(self._split(a)[0] for a in (q, qd, qdd)))
+        ang, angd, _ = self.beam.total_pitch(z, self.pitch(psi, op))
+        lam, lam_rate = self.inflow_ratio(psi, op)
+        ut, up, _, _ = self._velocities(z, psi, op, lam, lam_rate)
+        u = np.sqrt(ut * ut + up * up + _U_FLOOR * _U_FLOOR)
+        alpha = ang - inflow_angle(ut, up, u)
+        if self.aero.section.pitch_rate_downwash:
+            alpha = alpha + 0.5 * self.chord * angd / u
+        offset = 0.0 if lag is None else self._angle_offset(lag, ut, up, ang, angd)
+        return alpha, alpha + offset, u / self.sound_speed
+
     def section_velocities(self, z, psi, op):
         """``U_T, U_P`` (m/s) and their time derivatives at every node (module docstring)."""
         lam, lam_rate = self.inflow_ratio(psi, op)

@@ -200,6 +200,12 @@ def stability(
 ):
     """Aeroelastic modes about a trimmed solution.
 
+    With aerodynamic lag states (``IndicialGreenberg``) the linearized system is of mixed
+    order; its roots that belong to the lag states (followed from fast lag equations,
+    :func:`rotorlab.solvers.eigen.track_first_order_roots`) are not modes of the blade
+    and are left out, their count (conjugates included: one per lag state) in
+    ``extra["lag_state_roots"]``.
+
     Parameters
     ----------
     trim_result : TrimResult or PeriodicState
@@ -208,12 +214,6 @@ def stability(
     dynamic_inflow : PittPeters, optional
         Couple three-state dynamic inflow into the multiblade system (``method="mbc"``);
         default: inflow frozen, as the seed.
-
-    With aerodynamic lag states (``IndicialGreenberg``) the linearized system is of mixed
-    order; its roots that belong to the lag states (matched to those of the lag
-    equations alone, :func:`rotorlab.solvers.eigen.mixed_eigen`) are not modes of the
-    blade and are left out, their count (conjugates included: one per lag state) in
-    ``extra["lag_state_roots"]``.
     """
     if dynamic_inflow is not None and method != "mbc":
         raise ValueError("dynamic inflow is coupled in the multiblade system: use method='mbc'")

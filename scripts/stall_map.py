@@ -1,0 +1,80 @@
+"""Where the Bo105 blade stalls at high thrust: the angle of attack over the disk.
+
+For bo105-baseline at mu = 0.25 (shaft 4 deg forward, hub moments 10 N m, as the seed's
+cases) trimmed to C_T / sigma = 0.08, 0.10 and 0.12 with the quasi-steady and the
+unsteady (attached, indicial) section models, the angle the airfoil tables are read at
+(``RotorModel.section_angles``: effective, with the lag) against the airfoil's stall angle
+at the local Mach number (the angle of its largest lift between 0 and 30 deg): the
+largest margin past stall, where on the disk (azimuth, r / R) it sits, and the share of
+the disk (area-weighted) past stall.  Sections slower than 0.3 Omega R (dynamic pressure
+below 9 % of the tip's: the inboard retreating side around reverse flow, where the angle
+swings widely and carries little load) are left out of both.  Prints a Markdown table.
+
+    python3 scripts/stall_map.py
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from rotorlab.analyses.trim import TrimSettings, solidity, trim
+from rotorlab.definition import load_rotor
+from rotorlab.definition.flight import FlightCondition, WindTunnelTrim
+from rotorlab.errors import ConvergenceError
+from rotorlab.model import RotorModel, aero_settings
+
+N_PSI = 72
+
+
+def stall_angle(model: RotorModel, mach):
+    """Angle of the largest lift over 0-30 deg (rad) of each node's airfoil at ``mach``."""
+    alpha = np.radians(np.linspace(0.0, 30.0, 601))
+    out = np.zeros(np.shape(mach))
+    for mask, foil in model._airfoils:
+        for idx in np.ndindex(np.shape(mach)):
+            if mask[idx[-1]]:
+                cl = np.real(foil.coefficients(alpha, np.full_like(alpha, mach[idx]))[0])
+                out[idx] = alpha[int(np.argmax(cl))]
+    return out
+
+
+def main() -> None:
+    """Print the table."""
+    rotor = load_rotor("bo105-baseline")
+    flight = FlightCondition(advance_ratio=0.25, shaft_tilt_deg=4.0)
+    probe = RotorModel(rotor)
+    scale = probe.rho * math.pi * probe.radius**2 * probe.tip_speed**2 * solidity(probe)
+    print("| C_T/sigma | aero | theta0 (deg) | largest alpha_E - alpha_stall (deg) | at psi (deg), "
+          "r/R | disk area past stall |")  # fmt: skip
+    print("|---|---|---|---|---|---|")
+    for ct_sigma in (0.08, 0.10, 0.12):
+        for aero in ("quasi-steady", "unsteady"):
+            target = WindTunnelTrim(thrust=ct_sigma * scale, roll_moment=10.0, pitch_moment=10.0)
+            try:
+                tr = trim(rotor, flight, target, aero=aero_settings(aero),
+                          settings=TrimSettings(harmonics=8))  # fmt: skip
+            except ConvergenceError as exc:
+                print(f"| {ct_sigma:.2f} | {aero} | no trim: {str(exc)[:80]} | | | |")
+                continue
+            m = tr.model
+            psi = 2 * np.pi * np.arange(N_PSI) / N_PSI
+            x, xd, xdd = tr.hb.samples(m.omega, psi)
+            _, alpha_e, mach = m.section_angles(x, xd, xdd, psi, tr.operating_point())
+            nodes = np.flatnonzero(m.aero_weight > 0)
+            a, mach = alpha_e[:, nodes], mach[:, nodes]
+            margin = np.degrees(a - stall_angle(m, mach) * np.ones_like(a))
+            speed = mach * m.sound_speed / m.tip_speed
+            loaded = (np.abs(np.degrees(a)) < 90) & (speed > 0.3)
+            margin = np.where(loaded, margin, -np.inf)
+            k = np.unravel_index(np.argmax(margin), margin.shape)
+            w = m.aero_weight[nodes] * m.beam.r[nodes]  # area element r dr
+            share = float(np.sum((margin > 0) * w) / (N_PSI * np.sum(w)))
+            print(f"| {ct_sigma:.2f} | {aero} | {math.degrees(tr.controls['theta0']):.2f} | "
+                  f"{margin[k]:+.2f} | {math.degrees(psi[k[0]]):.0f}, "
+                  f"{m.x[nodes][k[1]]:.2f} | {100 * share:.1f} % |")
+
+
+if __name__ == "__main__":
+    main()
