@@ -17,7 +17,6 @@ from scipy.optimize import newton
 from rotorlab.aero.inflow import ConstantInflow
 from rotorlab.aero.unsteady import IndicialGreenberg
 from rotorlab.analyses.stability import (
-    PeriodicState,
     periodic_matrices,
     stability,
     state_matrices,
@@ -26,15 +25,12 @@ from rotorlab.analyses.trim import TrimSettings, trim
 from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import FlightCondition, WindTunnelTrim
 from rotorlab.model import AeroSettings, RotorModel
-from rotorlab.operating_point import OperatingPoint
 from rotorlab.solvers.floquet import Magnus, floquet_from_monodromy
-from rotorlab.solvers.fourier import FourierBasis
-from rotorlab.solvers.harmonic_balance import HarmonicBalanceResult
 from rotorlab.solvers.time_marching import rk4_first_order
 from rotorlab.structure.beam import StructureSettings
 from tests.reference.complex_step import complex_step_jacobians
 
-from .uniform_beams import rigid_hinged_blade
+from .uniform_beams import rigid_hinged_blade, zero_state
 
 R, CHORD, A, OMEGA = 5.0, 0.1, 6.0, 40.0
 GAMMA = 8.0
@@ -53,11 +49,7 @@ def _rigid_flap_state(terms):
         aero=AeroSettings(section=section, tip_loss=None, compressibility=None),
         inflow=ConstantInflow(0.0),
     )
-    basis = FourierBasis(1, 8)
-    hb = HarmonicBalanceResult(np.zeros((basis.n_coefficients, model.n_states)), np.zeros(0),
-                               basis, success=True, message="rest", nit=0, nfev=0, njev=0,
-                               residual_norm=0.0)  # fmt: skip
-    return PeriodicState(model, OperatingPoint(lambda_i=0.0, advance_ratio=0.0), hb, 0.0)
+    return zero_state(model)
 
 
 def _flap_root_with_lift_deficiency(indicial):
@@ -291,11 +283,7 @@ def test_floquet_keeps_the_flap_root_when_a_lag_state_is_slow():
         aero=AeroSettings(section=section, tip_loss=None, compressibility=None),
         inflow=ConstantInflow(0.0),
     )
-    basis = FourierBasis(1, 8)
-    hb = HarmonicBalanceResult(np.zeros((basis.n_coefficients, model.n_states)), np.zeros(0),
-                               basis, success=True, message="rest", nit=0, nfev=0, njev=0,
-                               residual_norm=0.0)  # fmt: skip
-    state = PeriodicState(model, OperatingPoint(lambda_i=0.0, advance_ratio=0.02), hb, 0.02)
+    state = zero_state(model, mu=0.02)
     (fl,) = [m for m in stability(state, "floquet").modes if m.label == "flap"]
     mbc = next(m for m in stability(state, "mbc").modes
                if m.label == "flap" and m.mbc == "collective")  # fmt: skip

@@ -177,7 +177,7 @@ def zero_state(model, mu=0.0, lambda_i=0.0):
     from rotorlab.solvers.harmonic_balance import HarmonicBalanceResult
 
     basis = FourierBasis(1, 8)
-    zero = np.zeros((basis.n_coefficients, model.beam.n_dof))
+    zero = np.zeros((basis.n_coefficients, model.n_states))  # lag states too, at rest
     hb = HarmonicBalanceResult(
         zero, np.zeros(0), basis, success=True, message="zero state", nit=0, nfev=0, njev=0,
         residual_norm=0.0,
