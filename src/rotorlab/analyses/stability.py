@@ -23,6 +23,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.linalg import expm
 from scipy.optimize import linear_sum_assignment
 
 from ..reprs import brief_repr
@@ -520,14 +521,16 @@ def _floquet_with_lag_states(coefficients, settings, avg, averaged, first, om, n
     the lag equations are made fast (their rates' columns of ``C`` scaled down,
     :func:`rotorlab.solvers.eigen.track_first_order_roots`: there they are the smallest
     multipliers, about 0); the others are the blade's, each exponent on the 1/rev branch of
-    the averaged mode (``avg``, lag roots flagged) it resembles most.  The path starts
+    the averaged mode (``avg``, lag roots flagged) it resembles most.  Along the path
+    (factors below 1) the monodromies are products of midpoint exponentials, which no
+    stiffness upsets; the last one is the integrator's.  The path starts
     where the slowest lag root, scaled as ``1/factor``, decays 25 e-folds per revolution
     faster than the most damped blade mode of the averaged system (at most 0.05, at
     least 1e-3): there the lag multipliers are the smallest by a factor ``e^-25``
-    whatever the blade (an inboard node at small radius has a slow lag root).  Each
-    monodromy takes the steps its own fastest averaged root needs (``averaged``: the
+    whatever the blade (an inboard node at small radius has a slow lag root).  The last
+    monodromy takes the steps the fastest averaged root needs (``averaged``: the
     azimuth-averaged ``M, C, K``).  Returns the entries, the count left out (one per
-    conjugate pair) and the steps per revolution.
+    state) and the steps per revolution.
     """
     period = 2 * np.pi / om
     M0, C0, K0 = averaged
@@ -538,13 +541,23 @@ def _floquet_with_lag_states(coefficients, settings, avg, averaged, first, om, n
     steps = {}
 
     def spectrum(factor):
-        fast = np.abs(np.linalg.eigvals(state_matrices(M0, slowed(C0, first, factor), K0,
-                                                       first))).max() / om  # fmt: skip
-
         def A(t):
             M, C, K = coefficients(om * np.asarray(t))
             return state_matrices(M, slowed(C, first, factor), K, first)
 
+        if factor < 1.0:
+            # Only the pairing needs these: the exponential midpoint rule, stable and exact
+            # for constant A whatever the stiffness, on 64 steps a revolution (the blade's
+            # periodic coefficients vary by a few per rev; the roots only have to move
+            # continuously from one factor to the next).
+            n_mid = 64
+            h = period / n_mid
+            t = (np.arange(n_mid) + 0.5) * h
+            phi = np.eye(2 * int(np.count_nonzero(~first)) + int(np.count_nonzero(first)))
+            for e in expm(h * np.asarray(A(t))):
+                phi = e @ phi
+            return np.linalg.eig(phi)
+        fast = np.abs(np.linalg.eigvals(state_matrices(M0, C0, K0, first))).max() / om
         phi, steps[factor] = settings.integrator.monodromy(A, period, fast)
         return np.linalg.eig(phi)
 
