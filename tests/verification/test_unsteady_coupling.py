@@ -262,7 +262,6 @@ def test_instant_lag_states_with_dynamic_inflow_are_quasi_steady():
     np.testing.assert_allclose(fast_inflow, qs_inflow, rtol=1e-3)
 
 
-@pytest.mark.slow
 def test_floquet_keeps_the_flap_root_when_a_lag_state_is_slow():
     # A wide chord (0.5 m on R = 5 m) and aerodynamic nodes from 0.09 m: the slowest lag
     # root (U e_1 / b at the innermost node) is slower than the flap mode's decay, and the
