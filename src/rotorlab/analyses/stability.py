@@ -547,10 +547,10 @@ def _floquet_with_lag_states(coefficients, settings, avg, averaged, first, om, n
 
         if factor < 1.0:
             # Only the pairing needs these: the exponential midpoint rule, stable and exact
-            # for constant A whatever the stiffness, on 64 steps a revolution (the blade's
-            # periodic coefficients vary by a few per rev; the roots only have to move
-            # continuously from one factor to the next).
-            n_mid = 64
+            # for constant A whatever the stiffness, on the integrator's base steps (64
+            # paired a wide-chord blade's flap root with a lag root: its eigenvectors
+            # drifted from the last, accurate monodromy's).
+            n_mid = settings.integrator.steps
             h = period / n_mid
             t = (np.arange(n_mid) + 0.5) * h
             phi = np.eye(2 * int(np.count_nonzero(~first)) + int(np.count_nonzero(first)))
