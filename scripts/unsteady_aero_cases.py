@@ -4,13 +4,15 @@ Prints, as Markdown (docs/aerodynamics.md): for the seed's forward-flight cases
 (``seed-forward-flight``: both rotors, mu = 0.15 and 0.25) and the HART II cases
 (``hart2-bl``, ``hart2-mn``, ``hart2-mv``), trimmed with the linear inflow as their study
 files say, the controls, the 4/rev hub loads and the three lowest dampings (Floquet,
-modes below 6/rev) with ``aero = "quasi-steady"`` and ``"unsteady"``; for HART II also
+modes below 6/rev) with ``aero = "quasi-steady"``, ``"unsteady"`` and ``"dynamic-stall"``; for HART II also
 the computed-minus-measured RMS of the 0.87 R normal force ``C_n M^2`` (1-10/rev) and of
 the tip torsion; then, on the baseline rotor at mu = 0.25, the unsteady model's spanwise
 layout (polynomials per term, or one state per node) against its cost, as wall-time
 ratios to the quasi-steady trim measured in this run.
 
     python3 scripts/unsteady_aero_cases.py
+
+About 15 min on two cores: the dynamic-stall Floquet takes about 30 s a case.
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ from rotorlab.definition import load_rotor
 from rotorlab.definition.study import load_study
 from rotorlab.model import AeroSettings, aero_settings
 
-MODELS = ("quasi-steady", "unsteady")
+MODELS = ("quasi-steady", "unsteady", "dynamic-stall")
 
 
 def _lowest(tr, n=3, max_per_rev=6.0):

@@ -28,7 +28,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .aero.airfoils import airfoil_model
-from .aero.greenberg import QuasiSteadyGreenberg, section_load_derivatives, section_loads
+from .aero.dynamic_stall import SeparatedFlow, blade_separation_rates, dynamic_lift
+from .aero.greenberg import (
+    QuasiSteadyGreenberg,
+    inflow_angle,
+    section_load_derivatives,
+    section_loads,
+)
 from .aero.inflow import ConstantInflow, LinearInflow, TabulatedInflow, UniformInflow
 from .aero.tiploss import EffectiveRadius, PrandtlTipLoss
 from .aero.unsteady import IndicialGreenberg, section_angle_offset, section_lag_rates
@@ -70,19 +76,23 @@ class AeroSettings:
 
 
 #: The section models by the names files and the command line give them.
-AERO_MODELS = ("quasi-steady", "unsteady")
+AERO_MODELS = ("quasi-steady", "unsteady", "dynamic-stall")
 
 
 def aero_settings(name: str) -> AeroSettings:
     """Return the ``AeroSettings`` of a section-model name (``AERO_MODELS``).
 
     ``"quasi-steady"``: the seed's Greenberg theory (default); ``"unsteady"``:
-    ``IndicialGreenberg()``, its circulatory lift lagged by Wagner states.
+    ``IndicialGreenberg()``, its circulatory lift lagged by Wagner states;
+    ``"dynamic-stall"``: with the separated flow too (``SeparatedFlow()``: trailing-edge
+    separation, no leading-edge vortex).
     """
     if name == "quasi-steady":
         return AeroSettings()
     if name == "unsteady":
         return AeroSettings(section=IndicialGreenberg())
+    if name == "dynamic-stall":
+        return AeroSettings(section=IndicialGreenberg(separated=SeparatedFlow()))
     raise ValueError(f"aero: got {name!r}; allowed: {', '.join(AERO_MODELS)}")
 
 
@@ -142,15 +152,17 @@ class RotorModel:
         sec = self.aero.section
         #: Layout of the aerodynamic lag states (``None``: quasi-steady, no states).
         self.lag: LagStateLayout | None = (
-            lag_state_layout(sec.n_terms, r, self.aero_weight, sec.spanwise_terms)
+            lag_state_layout(sec.n_states, r, self.aero_weight, sec.spanwise_terms)
             if isinstance(sec, IndicialGreenberg)
             else None
         )
 
     @property
     def aero_name(self) -> str:
-        """The section model's name (``AERO_MODELS``; ``"unsteady"`` for any indicial one)."""
-        return "quasi-steady" if self.lag is None else "unsteady"
+        """The section model's name (``AERO_MODELS``; ``"unsteady"`` for any attached indicial one)."""
+        if self.lag is None:
+            return "quasi-steady"
+        return "unsteady" if self.aero.section.separated is None else "dynamic-stall"
 
     @property
     def n_states(self) -> int:
@@ -245,22 +257,60 @@ class RotorModel:
         ut, up, ut_dot, up_dot = self._velocities(z, psi, op, lam, lam_rate)
         inputs = (ut, up, ut_dot, up_dot, ang, angd, angdd)
         if lag is not None:
-            inputs = (*inputs, self._angle_offset(lag, ut, up, ang, angd))
+            inputs = (*inputs, *self._lag_inputs(lag, ut, up, ang, angd))
         return self._section_loads(inputs, self._lift_factor(lam))
 
+    def _lag_inputs(self, lag, ut, up, ang, angd):
+        """Return the section-load inputs of the lag states: ``Delta alpha`` [, separation ``s``]."""
+        sec = self.aero.section
+        offset = self._angle_offset(lag[: sec.n_terms], ut, up, ang, angd)
+        return (offset,) if sec.separated is None else (offset, lag[sec.n_terms + 1])
+
+    def _separated_coefficients(self, separation):
+        """Airfoil coefficients with the lift of separation ``s`` (``dynamic_lift``)."""
+
+        def coefficients(alpha, mach):
+            _, cd, cm = self._coefficients(alpha, mach)
+            return dynamic_lift(self._coefficients, alpha, mach, separation), cd, cm
+
+        return coefficients
+
+    def _section_rates(self, ut, up, ang, angd, lag):
+        """Rates (m/s^2 and 1/s, a tuple per state) of the lag states at section inputs."""
+        sec = self.aero.section
+        b, nt = 0.5 * self.chord, sec.n_terms
+        rates = section_lag_rates(sec, lag[:nt], ut, up, ang, angd, b, self.sound_speed,
+                                  _U_FLOOR)  # fmt: skip
+        if sec.separated is None:
+            return rates
+        u = np.sqrt(ut * ut + up * up + _U_FLOOR * _U_FLOOR)
+        alpha = ang - inflow_angle(ut, up, u)
+        if sec.pitch_rate_downwash:
+            alpha = alpha + b * angd / u
+        alpha_e = alpha + section_angle_offset(sec, lag[:nt], ut, up, ang, angd, b, _U_FLOOR)
+        return (*rates, *blade_separation_rates(sec.separated, self._coefficients, lag[nt],
+                                                lag[nt + 1], alpha_e, u / self.sound_speed,
+                                                angd, u, b))  # fmt: skip
+
     def _angle_offset(self, lag, ut, up, ang, angd):
-        """Indicial ``Delta alpha`` (rad, :func:`section_angle_offset`), zero off the aerodynamic span."""
+        """Indicial ``Delta alpha`` (rad, :func:`section_angle_offset`), zero off the aerodynamic span.
+
+        ``lag``: the attached-flow states only.
+        """
         offset = section_angle_offset(self.aero.section, lag, ut, up, ang, angd, 0.5 * self.chord,
                                       _U_FLOOR)  # fmt: skip
         return offset * self.lag.mask
 
     def _lag_rates(self, z, pitch, psi, op, lag):
-        """``g_i = dx_i/dt`` (tuple of nodal arrays, m/s^2) of the lag states ``lag``."""
+        """``g_i = dX_i/dt`` (tuple of nodal arrays) of the lag states ``lag``."""
+        return self._section_rates(*self._section_inputs(z, pitch, psi, op), lag)
+
+    def _section_inputs(self, z, pitch, psi, op):
+        """``(U_T, U_P, Theta, Theta_dot)`` at every node: what the lag rates read of ``z``."""
         lam, lam_rate = self.inflow_ratio(psi, op)
         ang, angd, _ = self.beam.total_pitch(z, pitch)
         ut, up, _, _ = self._velocities(z, psi, op, lam, lam_rate)
-        return section_lag_rates(self.aero.section, lag, ut, up, ang, angd, 0.5 * self.chord,
-                                 self.sound_speed, _U_FLOOR)  # fmt: skip
+        return ut, up, ang, angd
 
     def _lift_factor(self, lam):
         tl = self.aero.tip_loss
@@ -291,8 +341,9 @@ class RotorModel:
         cached = self.__dict__.get("_section_loads_cache") if real else None
         if cached is not None and _same(cached[0], key, cached[1], (*inputs, factor)):
             return tuple(v.copy() for v in cached[2])
+        coefficients = self._coefficients if len(inputs) < 9 else self._separated_coefficients(inputs[8])
         loads = section_loads(
-            *inputs[:7], self.chord, self.rho, self.sound_speed, self._coefficients,
+            *inputs[:7], self.chord, self.rho, self.sound_speed, coefficients,
             lift_factor=factor, model=self.aero.section,
             alpha_offset=inputs[7] if len(inputs) > 7 else None,
         )  # fmt: skip
@@ -326,7 +377,7 @@ class RotorModel:
         ut, up, ut_dot, up_dot = self._velocities(z, psi, op, lam, lam_rate)
         base = (ut, up, ut_dot, up_dot, ang, angd, angdd)
         if lag is not None:
-            base = (*base, self._angle_offset(lag, ut, up, ang, angd))
+            base = (*base, *self._lag_inputs(lag, ut, up, ang, angd))
         if any(np.iscomplexobj(v) for v in (*base, lam, lam_rate)):
             return None
         factor = self._lift_factor(lam)
@@ -343,7 +394,7 @@ class RotorModel:
             s = (*vel, ang, angd, angdd)
             if lag is not None:
                 lag_now = lag if lag_now is None else lag_now
-                s = (*s, self._angle_offset(lag_now, vel[0], vel[1], ang, angd))
+                s = (*s, *self._lag_inputs(lag_now, vel[0], vel[1], ang, angd))
             out = list(loads0)
             for j, sj in enumerate(s):
                 if isinstance(sj, Dual) or np.iscomplexobj(sj):
@@ -354,12 +405,26 @@ class RotorModel:
         return airloads
 
     def _section_tangent(self, base, factor):
-        """Section loads at real inputs ``base`` and ``d(F_y, F_z, M)/ds_j`` (7 each)."""
-        return section_load_derivatives(
-            *base[:7], self.chord, self.rho, self.sound_speed, self._coefficients,
+        """Section loads at real inputs ``base`` and ``d(F_y, F_z, M)/ds_j`` (7, 8 or 9 each).
+
+        The ninth input, the separation ``s``, enters only through the lift coefficient:
+        its column by complex step of the section loads.
+        """
+        coefficients = self._coefficients if len(base) < 9 else self._separated_coefficients(base[8])
+        loads, slopes = section_load_derivatives(
+            *base[:7], self.chord, self.rho, self.sound_speed, coefficients,
             lift_factor=factor, model=self.aero.section,
             alpha_offset=base[7] if len(base) > 7 else None,
         )  # fmt: skip
+        if len(base) > 8:
+            h = 1e-30
+            bumped = section_loads(
+                *base[:7], self.chord, self.rho, self.sound_speed,
+                self._separated_coefficients(base[8] + 1j * h), lift_factor=factor,
+                model=self.aero.section, alpha_offset=base[7],
+            )  # fmt: skip
+            slopes = tuple([*sl, np.imag(v) / h] for sl, v in zip(slopes, bumped, strict=True))
+        return loads, slopes
 
     def blade_airloads(self, q, qd, qdd, psi, op):
         """Nodal kinematics ``z`` and section loads ``(F_y, F_z, M)`` of a blade state.
@@ -494,30 +559,44 @@ class RotorModel:
                             H = H + basis * f.derivative(name)[..., None, :]
                     if not isinstance(H, float):
                         out["q"][..., rows, n + i * P : n + (i + 1) * P] += H @ lay.phi
-        # lag rows: -Psi dg/dz dz/dx, and -Psi dg/dX = Psi diag(U e_i / b) Phi
+        # lag rows X_dot - Psi g(s(z), lag): the rates' derivatives with respect to the
+        # section inputs s = (U_T, U_P, Theta, Theta_dot) and to the nodal lag states by
+        # complex step (node by node, one batched evaluation each), chained to the nodal
+        # kinematics through ds/dz (forward mode)
+        s0 = self._section_inputs(z, th, psi, op)
+        h = 1e-30
+        d_s = []
+        for j in range(len(s0) if ("q" in wrt or "qd" in wrt) else 0):
+            bumped = [v + 1j * h if k == j else v for k, v in enumerate(s0)]
+            d_s.append([np.imag(g) / h for g in self._section_rates(*bumped, lag)])
         inputs = sorted({b for k in wrt if k in dz for b in dz[k]})
-        g = dual_derivatives(lambda zz: self._lag_rates(zz, th, psi, op, lag), z, inputs)
-        for i, gi in enumerate(g):
+        s_dual = dual_derivatives(lambda zz: self._section_inputs(zz, th, psi, op), z, inputs)
+        n_lag = lay.n_terms
+        for i in range(n_lag if d_s else 0):
             r0 = n + i * P
             for k in wrt:
-                if not isinstance(gi, Dual):
-                    continue
                 for b, e in dz[k].items():
-                    if b in gi.d:
-                        weighted = lay.psi * gi.derivative(b)[..., None, :]
-                        out[k][..., r0 : r0 + P, :n] -= weighted @ np.swapaxes(e, -1, -2)
-        if "q" in wrt or "qd" in wrt:
-            lam, lam_rate = self.inflow_ratio(psi, op)
-            ut, up, _, _ = self._velocities(z, psi, op, lam, lam_rate)
-            u = np.sqrt(ut * ut + up * up + _U_FLOOR * _U_FLOOR)
-            e = self.aero.section.exponents(u / self.sound_speed)
-            for i in range(lay.n_terms):
+                    dg = 0.0
+                    for j, sj in enumerate(s_dual):
+                        if isinstance(sj, Dual) and b in sj.d:
+                            dg = dg + d_s[j][i] * sj.derivative(b)
+                    if isinstance(dg, float):
+                        continue
+                    weighted = lay.psi * dg[..., None, :]
+                    out[k][..., r0 : r0 + P, :n] -= weighted @ np.swapaxes(e, -1, -2)
+        if "q" in wrt:
+            for c in range(n_lag):
+                bumped = tuple(v + 1j * h if m == c else v for m, v in enumerate(lag))
+                dg = [np.imag(g) / h for g in self._section_rates(*s0, bumped)]
+                for i in range(n_lag):
+                    if not np.any(dg[i]):
+                        continue
+                    r0, c0 = n + i * P, n + c * P
+                    out["q"][..., r0 : r0 + P, c0 : c0 + P] -= (lay.psi * dg[i][..., None, :]) @ lay.phi
+        if "qd" in wrt:
+            for i in range(n_lag):
                 r0 = n + i * P
-                if "q" in wrt:
-                    coef = (u / (0.5 * self.chord)) * e[i]
-                    out["q"][..., r0 : r0 + P, r0 : r0 + P] += (lay.psi * coef[..., None, :]) @ lay.phi
-                if "qd" in wrt:
-                    out["qd"][..., r0 : r0 + P, r0 : r0 + P] += np.eye(P)
+                out["qd"][..., r0 : r0 + P, r0 : r0 + P] += np.eye(P)
         return out
 
     def periodic_response(
@@ -577,8 +656,10 @@ class RotorModel:
         xd = np.concatenate([qd, np.zeros_like(X)], axis=-1)
         zero = np.zeros(np.shape(x))
         r0 = self.residual(x, xd, zero, psi, op)
-        J = self.jacobians(x, xd, zero, psi, op, wrt=("qd", "qdd"))
-        E = np.concatenate([J["qdd"][..., :, :n], J["qd"][..., :, n:ns]], axis=-1)
+        mass = self.jacobians(x, xd, zero, psi, op, wrt=("qdd",))["qdd"][..., :, :n]
+        rate = np.zeros((*mass.shape[:-1], ns - n))  # dR/dX_dot: 0 for the modal rows,
+        rate[..., n:, :] = np.eye(ns - n)  # the identity for the lag rows (X_dot - Psi g)
+        E = np.concatenate([mass, rate], axis=-1)
         high = -np.linalg.solve(E, r0[..., None])[..., 0]
         return np.concatenate([qd, high], axis=-1)
 

@@ -130,3 +130,53 @@ def separated_flow_rates(model: SeparatedFlow, static: StaticSeparation, cl_p, f
     rate = u / semichord
     return (rate / model.pressure_lag * (target - cl_p),
             rate / model.separation_lag * (static.f(alpha_f) - f))  # fmt: skip
+
+
+_DELTA = np.radians(2.0)  # rad: the half step of the tables' lift slope
+
+
+def kirchhoff(coefficients, alpha, mach, delta=_DELTA):
+    """Return the static separation of an airfoil's tables at ``(alpha, mach)``, complex-safe.
+
+    ``coefficients(alpha, mach) -> (c_l, c_d, c_m)``.  The lift slope is the central
+    difference over ``+-delta`` about zero angle and ``alpha_0 = -c_l(0) / slope`` (both
+    per Mach number, so compressibility moves them as the tables do); ``f_st`` and
+    ``C_L,fs`` as in :class:`StaticSeparation`.  Returns ``(c_l, linear, f_st, c_l_fs,
+    slope, alpha_0)``, ``linear = slope (alpha - alpha_0)``.
+    """
+    zero = 0.0 * alpha
+    cl = coefficients(alpha, mach)[0]
+    slope = (coefficients(zero + delta, mach)[0] - coefficients(zero - delta, mach)[0]) / (2 * delta)
+    alpha0 = -coefficients(zero, mach)[0] / slope
+    linear = slope * (alpha - alpha0)
+    small = np.abs(np.real(linear)) < 1e-9
+    ratio = np.where(small, 1.0 + zero, cl / np.where(small, 1.0, linear))
+    g = 2.0 * np.sqrt(np.where(np.real(ratio) > 0, ratio, 0.0 * ratio)) - 1.0
+    g = np.where(np.real(g) > 1.0, 1.0 + zero, np.where(np.real(g) < 0.0, zero, g))
+    f = g * g
+    attached = np.real(f) >= 0.999
+    fs = np.where(attached, 0.5 * cl, (cl - linear * f) / (1.0 - np.where(attached, 0.0, f)))
+    return cl, linear, f, fs, slope, alpha0
+
+
+def dynamic_lift(coefficients, alpha, mach, separation):
+    """``C_La (alpha - alpha_0) (1 - s) + C_L,fs(alpha) s`` of the separation ``s = 1 - f``."""
+    _, linear, _, fs, _, _ = kirchhoff(coefficients, alpha, mach)
+    return linear * (1.0 - separation) + fs * separation
+
+
+def blade_separation_rates(model: SeparatedFlow, coefficients, pressure_lift, separation,
+                           alpha_e, mach, theta_dot, u, semichord):  # fmt: skip
+    """``dC_L^p/dt`` and ``ds/dt`` (1/s) of a blade section's separated flow, complex-safe.
+
+    As :func:`separated_flow_rates` with the separation ``s = 1 - f`` (0 attached, so the
+    blade at rest is attached) and the static separation of the airfoil's tables at the
+    section's Mach number (:func:`kirchhoff`).
+    """
+    _, linear, _, _, slope, alpha0 = kirchhoff(coefficients, alpha_e, mach)
+    target = linear + np.pi * semichord * theta_dot / u
+    alpha_f = pressure_lift / slope + alpha0
+    f_st = kirchhoff(coefficients, alpha_f, mach)[2]
+    rate = u / semichord
+    return (rate / model.pressure_lag * (target - pressure_lift),
+            rate / model.separation_lag * ((1.0 - f_st) - separation))  # fmt: skip

@@ -37,6 +37,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .dynamic_stall import SeparatedFlow
+
 
 @dataclass(frozen=True)
 class WagnerIndicial:
@@ -164,6 +166,11 @@ class IndicialGreenberg:
         (docs/aerodynamics.md measures the difference).
     noncirculatory, pitch_rate_downwash : bool
         As in ``QuasiSteadyGreenberg``.
+    separated : SeparatedFlow or None
+        Trailing-edge separation of dynamic stall (``rotorlab.aero.dynamic_stall``): two
+        more states per section, the pressure-lagged lift ``C_L^p`` and the separation
+        ``s = 1 - f`` (0 attached), the lift blending the tables' attached and separated
+        lift at ``alpha + Delta alpha``.  ``None``: attached flow only.
     """
 
     indicial: WagnerIndicial = WagnerIndicial()
@@ -171,6 +178,7 @@ class IndicialGreenberg:
     spanwise_terms: int | None = 8
     noncirculatory: bool = True
     pitch_rate_downwash: bool = True
+    separated: SeparatedFlow | None = None
 
     def __post_init__(self):
         if self.spanwise_terms is not None and not (
@@ -183,8 +191,13 @@ class IndicialGreenberg:
 
     @property
     def n_terms(self) -> int:
-        """Lag states per section (one per indicial term)."""
+        """Attached-flow lag states per section (one per indicial term)."""
         return len(self.indicial.A)
+
+    @property
+    def n_states(self) -> int:
+        """States per section: the attached-flow ones, and two of the separated flow."""
+        return self.n_terms + (0 if self.separated is None else 2)
 
     def exponents(self, mach) -> tuple:
         """``e_i`` per term (a tuple): ``b_i beta^2`` (compressible) or ``b_i``, shaped like ``mach``."""

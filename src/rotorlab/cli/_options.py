@@ -127,11 +127,12 @@ def add_response_options(p) -> None:
     )
     p.add_argument(
         "--aero",
-        choices=["quasi-steady", "unsteady"],
+        choices=["quasi-steady", "unsteady", "dynamic-stall"],
         default="quasi-steady",
-        help="section aerodynamics: quasi-steady Greenberg theory (the seed's, default), or "
+        help="section aerodynamics: quasi-steady Greenberg theory (the seed's, default); "
         "unsteady: the circulatory lift lagged by Wagner indicial states with Leishman-"
-        "Beddoes Mach scaling, carried as blade unknowns (docs/aerodynamics.md)",
+        "Beddoes Mach scaling, carried as blade unknowns; dynamic-stall: with Leishman-"
+        "Beddoes trailing-edge separation too (no leading-edge vortex; docs/aerodynamics.md)",
     )
     p.add_argument(
         "--harmonics",

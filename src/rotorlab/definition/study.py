@@ -22,8 +22,9 @@ airloads and tip deflections); its results and report carry the measured values 
 the computed ones.
 
 ``aero`` picks the section aerodynamics of a forward-flight study's trims and stability:
-``"quasi-steady"`` (Greenberg, the seed's; default) or ``"unsteady"`` (indicial Wagner lag
-states, ``rotorlab.aero.unsteady``).  A hover-morphing study's trims are steady, where the
+``"quasi-steady"`` (Greenberg, the seed's; default), ``"unsteady"`` (indicial Wagner lag
+states, ``rotorlab.aero.unsteady``) or ``"dynamic-stall"`` (with the separated-flow states
+of ``rotorlab.aero.dynamic_stall``).  A hover-morphing study's trims are steady, where the
 two are the same (no lag in a steady flow), so it keeps the quasi-steady one.
 
 Rotors are bundled names or files relative to the study file, in its folder or below.
@@ -42,7 +43,7 @@ from .flight import FlightCondition, WindTunnelTrim, hhc_harmonic_problems
 
 Inflow = Literal["linear", "free-wake"]
 #: Section aerodynamics (``rotorlab.model.aero_settings``).
-Aero = Literal["quasi-steady", "unsteady"]
+Aero = Literal["quasi-steady", "unsteady", "dynamic-stall"]
 
 
 class StabilityOptions(DefinitionModel):
