@@ -32,7 +32,7 @@ def test_bundled_studies_load():
         ('name = "x"\nkind = "hover-morphing"\nrotors = ["a"]\nhover_thrust = 1.0\n'
          'seed_claims = "yes"\n', "seed_claims"),
         ('name = "x"\nkind = "hover-morphing"\nrotors = ["a"]\nhover_thrust = 1.0\n'
-         'aero = "dynamic-stall"\n', "aero"),
+         'aero = "vortex-lattice"\n', "aero"),
     ],
 )  # fmt: skip
 def test_bad_study_files_name_the_field(tmp_path, text, field):

@@ -280,7 +280,7 @@ def test_unsteady_aero_option_reaches_trim_and_stability(capsys):
     base = ["bo105-baseline", "--mu", "0.15", "--shaft-deg", "2", "--thrust", "25000",
             "--harmonics", "5", "--n-flap", "3", "--n-lag", "3", "--n-torsion", "2", "--json"]  # fmt: skip
     out = {}
-    for aero in ("quasi-steady", "unsteady"):
+    for aero in ("quasi-steady", "unsteady", "dynamic-stall"):
         assert main(["trim", *base, "--aero", aero]) == 0
         out[aero] = json.loads(capsys.readouterr().out)
         assert out[aero]["aero"] == aero
