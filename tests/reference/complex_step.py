@@ -42,3 +42,18 @@ def complex_step_jacobians(fun, q, qd, qdd, wrt=("q", "qd", "qdd"), **kwargs):
         res = fun(args["q"], args["qd"], args["qdd"], **kw)  # (..., k, i)
         out[name] = np.swapaxes(res.imag / _H, -1, -2)
     return out
+
+
+def trimmed_jacobian_errors(trim_result, psi) -> dict:
+    """Largest difference of a trimmed model's residual Jacobians from complex step.
+
+    At the harmonic-balance state at azimuths ``psi``, relative to each Jacobian's largest
+    entry: ``{"q": ..., "qd": ..., "qdd": ...}``.
+    """
+    model, op = trim_result.model, trim_result.operating_point()
+    psi = np.asarray(psi, float)
+    x, xd, xdd = trim_result.hb.samples(model.omega, psi)
+    exact = model.jacobians(x, xd, xdd, psi, op)
+    ref = complex_step_jacobians(lambda a, b, c, psi: model.residual(a, b, c, psi, op),
+                                 x, xd, xdd, psi=psi)  # fmt: skip
+    return {k: float(np.abs(exact[k] - ref[k]).max() / np.abs(ref[k]).max()) for k in exact}

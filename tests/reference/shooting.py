@@ -117,3 +117,27 @@ def blade_periodic_shooting(model, op, steps: int, q_scale, tol: float) -> Shoot
         tol=tol,
         state_scale=np.concatenate([q_scale, model.omega * q_scale]),
     )
+
+
+def marched_orbit_errors(trim_result, steps: int = 1024):
+    """March a trimmed blade a revolution from its harmonic-balance state (RK4, first order).
+
+    The state ``[q, q_dot, X]`` (modal coordinates, their rates, lag states) from
+    ``RotorModel.state_rate``, ``steps`` fixed steps; returns, for each part, the largest
+    distance from the harmonic-balance orbit over the revolution divided by the part's
+    largest amplitude: ``{"q": ..., "qd": ..., "lag": ...}``.
+    """
+    from rotorlab.solvers.time_marching import rk4_first_order
+
+    model, op = trim_result.model, trim_result.operating_point()
+    n = model.beam.n_dof
+    psi = np.linspace(0, 2 * np.pi, steps + 1)
+    x, xd, _ = trim_result.hb.samples(model.omega, psi)
+    orbit = np.concatenate([x[:, :n], xd[:, :n], x[:, n:]], axis=-1)
+    errors = []
+    rk4_first_order(lambda t, y: model.state_rate(t, y, op), orbit[0], 0.0,
+                    2 * np.pi / model.omega / steps, steps,
+                    lambda k, t, y: errors.append(np.abs(y - orbit[k])))  # fmt: skip
+    errors = np.array(errors).max(axis=0)
+    parts = {"q": slice(0, n), "qd": slice(n, 2 * n), "lag": slice(2 * n, None)}
+    return {k: float(errors[p].max() / np.abs(orbit[:, p]).max()) for k, p in parts.items()}

@@ -104,55 +104,28 @@ def separated_trim():
 
 
 def test_blade_jacobians_with_separated_flow_match_complex_step(separated_trim):
-    from tests.reference.complex_step import complex_step_jacobians
+    from tests.reference.complex_step import trimmed_jacobian_errors
 
-    tr = separated_trim
-    model, op = tr.model, tr.operating_point()
+    model = separated_trim.model
     assert model.lag.n_terms == 5 and model.aero_name == "dynamic-stall"
-    psi = np.array([0.3, 2.0, 4.0])
-    x, xd, xdd = tr.hb.samples(model.omega, psi)
-    exact = model.jacobians(x, xd, xdd, psi, op)
-    ref = complex_step_jacobians(lambda a, b, c, psi: model.residual(a, b, c, psi, op),
-                                 x, xd, xdd, psi=psi)  # fmt: skip
-    for k in ("q", "qd", "qdd"):
-        np.testing.assert_allclose(exact[k], ref[k], rtol=0, atol=1e-12 * np.abs(ref[k]).max())
+    assert max(trimmed_jacobian_errors(separated_trim, [0.3, 2.0, 4.0]).values()) < 1e-12
 
 
 def test_blade_with_separated_flow_stays_on_its_time_marched_orbit(separated_trim):
     # HB and time marching (RK4, 1024 steps a revolution, modal + attached + separated
     # states) agree over a revolution from the harmonic-balance state.
-    from rotorlab.solvers.time_marching import rk4_first_order
+    from tests.reference.shooting import marched_orbit_errors
 
-    tr = separated_trim
-    model, op = tr.model, tr.operating_point()
-    n, steps = model.beam.n_dof, 1024
-    psi = np.linspace(0, 2 * np.pi, steps + 1)
-    x, xd, _ = tr.hb.samples(model.omega, psi)
-    orbit = np.concatenate([x[:, :n], xd[:, :n], x[:, n:]], axis=-1)
-    errors = []
-    rk4_first_order(lambda t, y: model.state_rate(t, y, op), orbit[0], 0.0,
-                    2 * np.pi / model.omega / steps, steps,
-                    lambda k, t, y: errors.append(np.abs(y - orbit[k])))  # fmt: skip
-    errors = np.array(errors).max(axis=0)
-    for part in (slice(0, n), slice(n, 2 * n), slice(2 * n, None)):
-        assert errors[part].max() < 1e-6 * np.abs(orbit[:, part]).max()
+    assert max(marched_orbit_errors(separated_trim).values()) < 1e-6
 
 
 def test_steady_hover_with_separated_flow_is_the_static_polar():
     # In a steady flow the separation sits at the static polar's (f = f_st) and the blend
     # returns the tables' lift: the trim is the quasi-steady one (one state per node).
     from rotorlab.aero.unsteady import IndicialGreenberg
-    from rotorlab.analyses.trim import TrimSettings, trim
-    from rotorlab.definition import load_rotor
-    from rotorlab.definition.flight import FlightCondition, WindTunnelTrim
-    from rotorlab.model import AeroSettings
-    from rotorlab.structure.beam import StructureSettings
 
-    rotor = load_rotor("bo105-baseline")
-    kw = {"structure": StructureSettings(3, 3, 2), "settings": TrimSettings(harmonics=1)}
-    qs = trim(rotor, FlightCondition(advance_ratio=0.0), WindTunnelTrim(thrust=20000.0), **kw)
-    section = IndicialGreenberg(spanwise_terms=None, separated=SeparatedFlow())
-    ds = trim(rotor, FlightCondition(advance_ratio=0.0), WindTunnelTrim(thrust=20000.0),
-              aero=AeroSettings(section=section), **kw)  # fmt: skip
+    from .test_unsteady_coupling import hover_trims
+
+    qs, ds = hover_trims(IndicialGreenberg(spanwise_terms=None, separated=SeparatedFlow()), 1)
     for k, v in qs.controls.items():
         assert ds.controls[k] == pytest.approx(v, abs=np.radians(1e-4))

@@ -28,7 +28,7 @@ from rotorlab.model import AeroSettings, RotorModel
 from rotorlab.solvers.floquet import Magnus, floquet_from_monodromy
 from rotorlab.solvers.time_marching import rk4_first_order
 from rotorlab.structure.beam import StructureSettings
-from tests.reference.complex_step import complex_step_jacobians
+from tests.reference.complex_step import complex_step_jacobians, trimmed_jacobian_errors
 
 from .uniform_beams import rigid_hinged_blade, zero_state
 
@@ -105,12 +105,9 @@ def test_jacobians_match_complex_step(unsteady_trim):
     tr = unsteady_trim
     model, op = tr.model, tr.operating_point()
     psi = np.array([0.3, 2.0, 4.0])
+    assert max(trimmed_jacobian_errors(tr, psi).values()) < 1e-12
     x, xd, xdd = tr.hb.samples(model.omega, psi)
     exact = model.jacobians(x, xd, xdd, psi, op)
-    ref = complex_step_jacobians(lambda a, b, c, psi: model.residual(a, b, c, psi, op),
-                                 x, xd, xdd, psi=psi)  # fmt: skip
-    for k in ("q", "qd", "qdd"):
-        np.testing.assert_allclose(exact[k], ref[k], rtol=0, atol=1e-12 * np.abs(ref[k]).max())
     n = model.beam.n_dof
     assert np.abs(exact["q"][:, :n, n:]).max() > 0  # the lift does depend on the lag states
     root = model.root_load_jacobians(x, xd, xdd, psi, op)
@@ -128,30 +125,24 @@ def test_jacobians_match_complex_step(unsteady_trim):
 def test_trimmed_solution_is_the_time_marched_orbit(unsteady_trim):
     # March the blade equations (modal and lag states, RK4, 1024 steps) for a revolution
     # from the harmonic-balance state at psi = 0: they stay on the harmonic-balance orbit.
-    tr = unsteady_trim
-    model, op = tr.model, tr.operating_point()
-    n = model.beam.n_dof
-    steps = 1024
-    psi = np.linspace(0, 2 * np.pi, steps + 1)
-    x, xd, _ = tr.hb.samples(model.omega, psi)
-    orbit = np.concatenate([x[:, :n], xd[:, :n], x[:, n:]], axis=-1)
-    errors = []
-    rk4_first_order(lambda t, y: model.state_rate(t, y, op), orbit[0], 0.0,
-                    2 * np.pi / model.omega / steps, steps,
-                    lambda k, t, y: errors.append(np.abs(y - orbit[k])))  # fmt: skip
-    errors = np.array(errors).max(axis=0)
-    for part in (slice(0, n), slice(n, 2 * n), slice(2 * n, None)):
-        assert errors[part].max() < 1e-6 * np.abs(orbit[:, part]).max()
+    from tests.reference.shooting import marched_orbit_errors
+
+    assert max(marched_orbit_errors(unsteady_trim).values()) < 1e-6
+
+
+def hover_trims(section, harmonics):
+    """Trim bo105-baseline (3/3/2 shape functions) in hover, quasi-steady and with ``section``."""
+    rotor = load_rotor("bo105-baseline")
+    kw = {"structure": StructureSettings(3, 3, 2), "settings": TrimSettings(harmonics=harmonics)}
+    flight, target = FlightCondition(advance_ratio=0.0), WindTunnelTrim(thrust=20000.0)
+    return (trim(rotor, flight, target, **kw),
+            trim(rotor, flight, target, aero=AeroSettings(section=section), **kw))  # fmt: skip
 
 
 def test_steady_hover_has_no_lag():
     # Wagner's phi(inf) = 1: in hover (axisymmetric, steady) every lag state equals its
     # section's downwash and the trim is the quasi-steady one.
-    rotor = load_rotor("bo105-baseline")
-    kw = {"structure": StructureSettings(3, 3, 2), "settings": TrimSettings(harmonics=2)}
-    qs = trim(rotor, FlightCondition(advance_ratio=0.0), WindTunnelTrim(thrust=20000.0), **kw)
-    us = trim(rotor, FlightCondition(advance_ratio=0.0), WindTunnelTrim(thrust=20000.0),
-              aero=AeroSettings(section=IndicialGreenberg(spanwise_terms=None)), **kw)  # fmt: skip
+    qs, us = hover_trims(IndicialGreenberg(spanwise_terms=None), 2)
     for k, v in qs.controls.items():
         assert us.controls[k] == pytest.approx(v, abs=1e-10)
     n = qs.model.beam.n_dof
