@@ -2,11 +2,15 @@
 
 For bo105-baseline at mu = 0.25 (shaft 4 deg forward, hub moments 10 N m, as the seed's
 cases) trimmed to C_T / sigma = 0.08, 0.10 and 0.12 with the quasi-steady and the
-unsteady (attached, indicial) section models, the angle the airfoil tables are read at
+unsteady (attached, indicial) and dynamic-stall section models, the angle the airfoil
+tables are read at
 (``RotorModel.section_angles``: effective, with the lag) against the airfoil's stall angle
 at the local Mach number (the angle of its largest lift between 0 and 30 deg): the
 largest margin past stall, where on the disk (azimuth, r / R) it sits, and the share of
-the disk (area-weighted) past stall.  Sections slower than 0.3 Omega R (dynamic pressure
+the disk (area-weighted) past stall; with the separated flow in the blade (``"dynamic-
+stall"``), also its separation state ``s = 1 - f`` (0 attached, 1 fully separated): the
+largest, where, and the share of the disk more than half separated.  Sections slower
+than 0.3 Omega R (dynamic pressure
 below 9 % of the tip's: the inboard retreating side around reverse flow, where the angle
 swings widely and carries little load) are left out of both.  Prints a Markdown table.
 
@@ -47,16 +51,17 @@ def main() -> None:
     probe = RotorModel(rotor)
     scale = probe.rho * math.pi * probe.radius**2 * probe.tip_speed**2 * solidity(probe)
     print("| C_T/sigma | aero | theta0 (deg) | largest alpha_E - alpha_stall (deg) | at psi (deg), "
-          "r/R | disk area past stall |")  # fmt: skip
-    print("|---|---|---|---|---|---|")
+          "r/R | disk area past stall | largest separation s = 1 - f, at psi (deg), r/R | "
+          "disk area with s > 0.5 |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|")
     for ct_sigma in (0.08, 0.10, 0.12):
-        for aero in ("quasi-steady", "unsteady"):
+        for aero in ("quasi-steady", "unsteady", "dynamic-stall"):
             target = WindTunnelTrim(thrust=ct_sigma * scale, roll_moment=10.0, pitch_moment=10.0)
             try:
                 tr = trim(rotor, flight, target, aero=aero_settings(aero),
                           settings=TrimSettings(harmonics=8))  # fmt: skip
             except ConvergenceError as exc:
-                print(f"| {ct_sigma:.2f} | {aero} | no trim: {str(exc)[:80]} | | | |")
+                print(f"| {ct_sigma:.2f} | {aero} | no trim: {str(exc)[:80]} | | | | | |")
                 continue
             m = tr.model
             psi = 2 * np.pi * np.arange(N_PSI) / N_PSI
@@ -71,9 +76,16 @@ def main() -> None:
             k = np.unravel_index(np.argmax(margin), margin.shape)
             w = m.aero_weight[nodes] * m.beam.r[nodes]  # area element r dr
             share = float(np.sum((margin > 0) * w) / (N_PSI * np.sum(w)))
+            separated = ["", ""]
+            if aero == "dynamic-stall":
+                sep = m._nodal_lag(x)[m.aero.section.n_terms + 1][:, nodes]
+                sep = np.where(loaded, sep, -np.inf)
+                j = np.unravel_index(np.argmax(sep), sep.shape)
+                separated = [f"{sep[j]:.2f}, {math.degrees(psi[j[0]]):.0f}, {m.x[nodes][j[1]]:.2f}",
+                             f"{100 * float(np.sum((sep > 0.5) * w) / (N_PSI * np.sum(w))):.1f} %"]  # fmt: skip
             print(f"| {ct_sigma:.2f} | {aero} | {math.degrees(tr.controls['theta0']):.2f} | "
                   f"{margin[k]:+.2f} | {math.degrees(psi[k[0]]):.0f}, "
-                  f"{m.x[nodes][k[1]]:.2f} | {100 * share:.1f} % |")
+                  f"{m.x[nodes][k[1]]:.2f} | {100 * share:.1f} % | {separated[0]} | {separated[1]} |")
 
 
 if __name__ == "__main__":

@@ -456,7 +456,8 @@ class RotorModel:
         alpha = ang - inflow_angle(ut, up, u)
         if self.aero.section.pitch_rate_downwash:
             alpha = alpha + 0.5 * self.chord * angd / u
-        offset = 0.0 if lag is None else self._angle_offset(lag, ut, up, ang, angd)
+        offset = (0.0 if lag is None else
+                  self._angle_offset(lag[: self.aero.section.n_terms], ut, up, ang, angd))  # fmt: skip
         return alpha, alpha + offset, u / self.sound_speed
 
     def section_velocities(self, z, psi, op):

@@ -8,6 +8,7 @@ sec. 2-3), and a steady flow has no indicial lag (Wagner's ``phi(inf) = 1``).
 import numpy as np
 import pytest
 
+from rotorlab.aero.dynamic_stall import SeparatedFlow
 from rotorlab.aero.inflow import ConstantInflow
 from rotorlab.aero.unsteady import IndicialGreenberg
 from rotorlab.model import AeroSettings, RotorModel
@@ -17,7 +18,10 @@ from rotorlab.structure.beam import StructureSettings
 from .uniform_beams import rigid_hinged_blade
 
 
-@pytest.mark.parametrize("section", [None, IndicialGreenberg(pitch_rate_downwash=False)])
+@pytest.mark.parametrize("section", [None, IndicialGreenberg(pitch_rate_downwash=False),
+                                     IndicialGreenberg(pitch_rate_downwash=False,
+                                                       separated=SeparatedFlow())],
+                         ids=["quasi-steady", "unsteady", "dynamic-stall"])  # fmt: skip
 def test_hover_angle_of_attack_is_blade_element_theory(section):
     rotor = rigid_hinged_blade(5.0, 40.0, 10.0, 0.3, 6.0, root="offset = 0.0")
     aero = AeroSettings(tip_loss=None) if section is None else AeroSettings(section=section,
