@@ -16,36 +16,22 @@ from __future__ import annotations
 
 import argparse
 import math
-import re
 
 import numpy as np
 
 from rotorlab.analyses.airfoil import MODELS, loop_difference, pitching_airfoil
-from rotorlab.analyses.validation import read_dataset
+from rotorlab.analyses.validation import S809_CASES, read_dataset, s809_case
 
-CASES = ("C10l100AM20", "C10m100AM20")
 CHANNELS = (("cl", "cl", "C_L"), ("cd", "cd_pressure", "C_D (measured: pressure drag)"),
             ("cm", "cm", "C_M (quarter chord)"))  # fmt: skip
-
-
-def conditions(source: str, case: str) -> dict:
-    """Return the case's conditions from the data set's header."""
-    m = re.search(case + r": V ([\d.]+) m/s, chord ([\d.]+) m, frequency ([\d.]+) Hz, mean "
-                  r"([\d.]+) deg, amplitude ([\d.]+) deg", source)  # fmt: skip
-    v, chord, freq, mean, amp = map(float, m.groups())
-    return {"speed": v, "chord": chord, "frequency_hz": freq, "mean_deg": mean,
-            "amplitude_deg": amp}  # fmt: skip
 
 
 def loops():
     """Return the measured samples and computed loops of every case and model."""
     static = read_dataset("s809-static")["columns"]
-    data = read_dataset("s809-dynamic-stall")
     out = []
-    for case in CASES:
-        cond = conditions(data["source"], case)
-        sel = data["columns"]["case"] == case
-        measured = {k: data["columns"][k][sel] for k in ("alpha_deg", "cl", "cd_pressure", "cm")}
+    for case in S809_CASES:
+        cond, measured = s809_case(case)
         computed = {m: pitching_airfoil(static, model=m, **cond) for m in MODELS}
         out.append((case, cond, measured, computed))
     return out

@@ -32,15 +32,18 @@ from rotorlab.model import RotorModel, aero_settings
 N_PSI = 72
 
 
-def stall_angle(model: RotorModel, mach):
-    """Angle of the largest lift over 0-30 deg (rad) of each node's airfoil at ``mach``."""
+def stall_angle(model: RotorModel, mach, nodes):
+    """Angle of the largest lift over 0-30 deg (rad) of each node's airfoil at ``mach``.
+
+    ``mach``: (..., len(nodes)) at the model's nodes ``nodes``; each airfoil's lift on a
+    601-angle grid at every Mach number at once.
+    """
     alpha = np.radians(np.linspace(0.0, 30.0, 601))
+    a = alpha.reshape(-1, *([1] * np.ndim(mach)))
     out = np.zeros(np.shape(mach))
     for mask, foil in model._airfoils:
-        for idx in np.ndindex(np.shape(mach)):
-            if mask[idx[-1]]:
-                cl = np.real(foil.coefficients(alpha, np.full_like(alpha, mach[idx]))[0])
-                out[idx] = alpha[int(np.argmax(cl))]
+        cl = np.real(foil.coefficients(a + 0.0 * mach, 0.0 * a + mach)[0])
+        out = np.where(mask[nodes], alpha[np.argmax(cl, axis=0)], out)
     return out
 
 
@@ -69,7 +72,7 @@ def main() -> None:
             _, alpha_e, mach = m.section_angles(x, xd, xdd, psi, tr.operating_point())
             nodes = np.flatnonzero(m.aero_weight > 0)
             a, mach = alpha_e[:, nodes], mach[:, nodes]
-            margin = np.degrees(a - stall_angle(m, mach) * np.ones_like(a))
+            margin = np.degrees(a - stall_angle(m, mach, nodes))
             speed = mach * m.sound_speed / m.tip_speed
             loaded = (np.abs(np.degrees(a)) < 90) & (speed > 0.3)
             margin = np.where(loaded, margin, -np.inf)

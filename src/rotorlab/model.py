@@ -28,7 +28,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .aero.airfoils import airfoil_model
-from .aero.dynamic_stall import SeparatedFlow, blade_separation_rates, dynamic_lift
+from .aero.dynamic_stall import (
+    SeparatedFlow,
+    dynamic_lift,
+    kirchhoff_point,
+    lift_line,
+    separated_flow_rates,
+)
 from .aero.greenberg import (
     QuasiSteadyGreenberg,
     inflow_angle,
@@ -270,8 +276,9 @@ class RotorModel:
         """Airfoil coefficients with the lift of separation ``s`` (``dynamic_lift``)."""
 
         def coefficients(alpha, mach):
-            _, cd, cm = self._coefficients(alpha, mach)
-            return dynamic_lift(self._coefficients, alpha, mach, separation), cd, cm
+            cl, cd, cm = self._coefficients(alpha, mach)
+            slope, alpha0 = lift_line(self._coefficients, mach)
+            return dynamic_lift(cl, slope * (alpha - alpha0), separation), cd, cm
 
         return coefficients
 
@@ -283,14 +290,16 @@ class RotorModel:
                                   _U_FLOOR)  # fmt: skip
         if sec.separated is None:
             return rates
-        u = np.sqrt(ut * ut + up * up + _U_FLOOR * _U_FLOOR)
-        alpha = ang - inflow_angle(ut, up, u)
-        if sec.pitch_rate_downwash:
-            alpha = alpha + b * angd / u
+        u, alpha = self._quasi_steady_angle(ut, up, ang, angd)
         alpha_e = alpha + section_angle_offset(sec, lag[:nt], ut, up, ang, angd, b, _U_FLOOR)
-        return (*rates, *blade_separation_rates(sec.separated, self._coefficients, lag[nt],
-                                                lag[nt + 1], alpha_e, u / self.sound_speed,
-                                                angd, u, b))  # fmt: skip
+        mach = u / self.sound_speed
+        slope, alpha0 = lift_line(self._coefficients, mach)
+
+        def f_static(alpha):
+            return kirchhoff_point(self._coefficients(alpha, mach)[0], slope * (alpha - alpha0))[0]
+
+        return (*rates, *separated_flow_rates(sec.separated, slope, alpha0, f_static, lag[nt],
+                                              lag[nt + 1], alpha_e, angd, u, b))  # fmt: skip
 
     def _angle_offset(self, lag, ut, up, ang, angd):
         """Indicial ``Delta alpha`` (rad, :func:`section_angle_offset`), zero off the aerodynamic span.
@@ -300,6 +309,14 @@ class RotorModel:
         offset = section_angle_offset(self.aero.section, lag, ut, up, ang, angd, 0.5 * self.chord,
                                       _U_FLOOR)  # fmt: skip
         return offset * self.lag.mask
+
+    def _quasi_steady_angle(self, ut, up, ang, angd):
+        """``U`` (m/s) and the section loads' angle ``Theta - phi [+ b Theta_dot / U]`` (rad)."""
+        u = np.sqrt(ut * ut + up * up + _U_FLOOR * _U_FLOOR)
+        alpha = ang - inflow_angle(ut, up, u)
+        if self.aero.section.pitch_rate_downwash:
+            alpha = alpha + 0.5 * self.chord * angd / u
+        return u, alpha
 
     def _lag_rates(self, z, pitch, psi, op, lag):
         """``g_i = dX_i/dt`` (tuple of nodal arrays) of the lag states ``lag``."""
@@ -445,17 +462,12 @@ class RotorModel:
         the airfoil tables are read at (the same plus the indicial lag's ``Delta alpha``
         with lag states), and ``U / a``; shapes ``psi.shape + (nodes,)``.
         """
-        from .aero.greenberg import inflow_angle
-
         lag = self._nodal_lag(q)
         z = self.beam._kinematics(*(self._split(a)[0] for a in (q, qd, qdd)))
         ang, angd, _ = self.beam.total_pitch(z, self.pitch(psi, op))
         lam, lam_rate = self.inflow_ratio(psi, op)
         ut, up, _, _ = self._velocities(z, psi, op, lam, lam_rate)
-        u = np.sqrt(ut * ut + up * up + _U_FLOOR * _U_FLOOR)
-        alpha = ang - inflow_angle(ut, up, u)
-        if self.aero.section.pitch_rate_downwash:
-            alpha = alpha + 0.5 * self.chord * angd / u
+        u, alpha = self._quasi_steady_angle(ut, up, ang, angd)
         offset = (0.0 if lag is None else
                   self._angle_offset(lag[: self.aero.section.n_terms], ut, up, ang, angd))  # fmt: skip
         return alpha, alpha + offset, u / self.sound_speed

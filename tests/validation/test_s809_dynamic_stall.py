@@ -13,21 +13,14 @@ import numpy as np
 import pytest
 
 from rotorlab.analyses.airfoil import loop_difference, pitching_airfoil
-from rotorlab.analyses.validation import read_dataset
+from rotorlab.analyses.validation import read_dataset, s809_case
 
 
 @pytest.mark.parametrize("case", ["C10l100AM20", "C10m100AM20"])
 def test_separated_flow_is_nearer_the_measured_lift_loop(case):
-    import re
-
     static = read_dataset("s809-static")["columns"]
-    data = read_dataset("s809-dynamic-stall")
-    m = re.search(case + r": V ([\d.]+) m/s, chord ([\d.]+) m, frequency ([\d.]+) Hz, mean "
-                  r"([\d.]+) deg, amplitude ([\d.]+) deg", data["source"])  # fmt: skip
-    v, chord, freq, mean, amp = map(float, m.groups())
-    sel = data["columns"]["case"] == case
-    alpha, cl = data["columns"]["alpha_deg"][sel], data["columns"]["cl"][sel]
-    kw = {"mean_deg": mean, "amplitude_deg": amp, "frequency_hz": freq, "speed": v, "chord": chord}
+    kw, data = s809_case(case)
+    alpha, cl, mean = data["alpha_deg"], data["cl"], kw["mean_deg"]
     loops = {name: pitching_airfoil(static, model=name, **kw) for name in ("quasi-steady", "separated")}
     rms = {name: loop_difference(loop, alpha, cl)["rms"] for name, loop in loops.items()}
     assert rms["separated"] < 0.92 * rms["quasi-steady"]

@@ -9,7 +9,7 @@ AHS 34(3), 1989), in the state-space form of Hansen, Gaunaa & Madsen (Risoe-R-13
   ``dC_L^p/dt = (U / (b T_p)) (C_La (alpha_E - alpha_0) + pi b Theta_dot / U - C_L^p)``,
   whose angle ``alpha_F = C_L^p / C_La + alpha_0`` drives
 - a lag of the trailing-edge separation point of the static polar,
-  ``df/dt = (U / (b T_f)) (f_st(alpha_F) - f)``;
+  ``df/dt = (U / (b T_f)) (f_st(alpha_F) - f)`` (carried as the separation ``s = 1 - f``);
 
 and the circulatory lift blends the attached and the fully separated lift,
 
@@ -100,13 +100,7 @@ class StaticSeparation:
         lo, hi = np.radians(attached)
         fit = (d >= lo) & (d <= hi)
         slope = float(np.sum(cl[fit] * d[fit]) / np.sum(d[fit] ** 2))
-        linear = slope * d
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ratio = np.where(np.abs(linear) > 1e-12, cl / linear, 1.0)
-        f = np.clip(2.0 * np.sqrt(np.clip(ratio, 0.0, None)) - 1.0, 0.0, 1.0) ** 2
-        f = np.where(np.abs(d) < 1e-9, 1.0, f)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            fs = np.where(f < 0.999, (cl - linear * f) / (1.0 - f), 0.5 * cl)
+        f, fs = kirchhoff_point(cl, slope * d)
         return cls(float(alpha0), slope, alpha, f, fs)
 
     def f(self, alpha):
@@ -122,61 +116,55 @@ class StaticSeparation:
         return self.lift_slope * (alpha - self.alpha0) * f + self.cl_fs(alpha) * (1.0 - f)
 
 
-def separated_flow_rates(model: SeparatedFlow, static: StaticSeparation, cl_p, f, alpha_e,
-                         theta_dot, u, semichord):  # fmt: skip
-    """``dC_L^p/dt`` and ``df/dt`` (1/s) of the separated-flow states (module docstring)."""
-    target = static.lift_slope * (alpha_e - static.alpha0) + np.pi * semichord * theta_dot / u
-    alpha_f = cl_p / static.lift_slope + static.alpha0
+def separated_flow_rates(model: SeparatedFlow, slope, alpha0, f_static, pressure_lift,
+                         separation, alpha_e, theta_dot, u, semichord):  # fmt: skip
+    """``dC_L^p/dt`` and ``ds/dt`` (1/s) of the separated-flow states (module docstring).
+
+    The separation ``s = 1 - f`` (0 attached, so a section at rest is attached);
+    ``slope``, ``alpha0`` the lift line and ``f_static(alpha)`` the static separation point
+    of the polar (:class:`StaticSeparation`, or the tables at the section's Mach number,
+    :func:`lift_line` and :func:`kirchhoff_point`).  Complex-safe if ``f_static`` is.
+    """
+    target = slope * (alpha_e - alpha0) + np.pi * semichord * theta_dot / u
+    alpha_f = pressure_lift / slope + alpha0
     rate = u / semichord
-    return (rate / model.pressure_lag * (target - cl_p),
-            rate / model.separation_lag * (static.f(alpha_f) - f))  # fmt: skip
+    return (rate / model.pressure_lag * (target - pressure_lift),
+            rate / model.separation_lag * ((1.0 - f_static(alpha_f)) - separation))  # fmt: skip
 
 
 _DELTA = np.radians(2.0)  # rad: the half step of the tables' lift slope
 
 
-def kirchhoff(coefficients, alpha, mach, delta=_DELTA):
-    """Return the static separation of an airfoil's tables at ``(alpha, mach)``, complex-safe.
+def lift_line(coefficients, mach, delta=_DELTA):
+    """``(C_La, alpha_0)`` of an airfoil's tables at ``mach``, complex-safe.
 
-    ``coefficients(alpha, mach) -> (c_l, c_d, c_m)``.  The lift slope is the central
-    difference over ``+-delta`` about zero angle and ``alpha_0 = -c_l(0) / slope`` (both
-    per Mach number, so compressibility moves them as the tables do); ``f_st`` and
-    ``C_L,fs`` as in :class:`StaticSeparation`.  Returns ``(c_l, linear, f_st, c_l_fs,
-    slope, alpha_0)``, ``linear = slope (alpha - alpha_0)``.
+    ``coefficients(alpha, mach) -> (c_l, c_d, c_m)``: the slope is the central difference
+    over ``+-delta`` about zero angle and ``alpha_0 = -c_l(0) / slope``, both per Mach
+    number, so compressibility moves them as the tables do.
     """
-    zero = 0.0 * alpha
-    cl = coefficients(alpha, mach)[0]
+    zero = 0.0 * mach
     slope = (coefficients(zero + delta, mach)[0] - coefficients(zero - delta, mach)[0]) / (2 * delta)
-    alpha0 = -coefficients(zero, mach)[0] / slope
-    linear = slope * (alpha - alpha0)
+    return slope, -coefficients(zero, mach)[0] / slope
+
+
+def kirchhoff_point(cl, linear):
+    """Kirchhoff's ``f_st`` and the separated lift ``C_L,fs`` of a static lift ``cl``, complex-safe.
+
+    ``linear = C_La (alpha - alpha_0)``; ``f_st = (2 sqrt(cl / linear) - 1)^2`` clipped to
+    [0, 1] (1 at the zero-lift angle), ``C_L,fs = (cl - linear f_st) / (1 - f_st)``, or
+    ``cl / 2`` where ``f_st`` reaches 1.
+    """
+    one = 1.0 + 0.0 * linear
     small = np.abs(np.real(linear)) < 1e-9
-    ratio = np.where(small, 1.0 + zero, cl / np.where(small, 1.0, linear))
+    ratio = np.where(small, one, cl / np.where(small, 1.0, linear))
     g = 2.0 * np.sqrt(np.where(np.real(ratio) > 0, ratio, 0.0 * ratio)) - 1.0
-    g = np.where(np.real(g) > 1.0, 1.0 + zero, np.where(np.real(g) < 0.0, zero, g))
+    g = np.where(np.real(g) > 1.0, one, np.where(np.real(g) < 0.0, 0.0 * one, g))
     f = g * g
     attached = np.real(f) >= 0.999
     fs = np.where(attached, 0.5 * cl, (cl - linear * f) / (1.0 - np.where(attached, 0.0, f)))
-    return cl, linear, f, fs, slope, alpha0
+    return f, fs
 
 
-def dynamic_lift(coefficients, alpha, mach, separation):
-    """``C_La (alpha - alpha_0) (1 - s) + C_L,fs(alpha) s`` of the separation ``s = 1 - f``."""
-    _, linear, _, fs, _, _ = kirchhoff(coefficients, alpha, mach)
-    return linear * (1.0 - separation) + fs * separation
-
-
-def blade_separation_rates(model: SeparatedFlow, coefficients, pressure_lift, separation,
-                           alpha_e, mach, theta_dot, u, semichord):  # fmt: skip
-    """``dC_L^p/dt`` and ``ds/dt`` (1/s) of a blade section's separated flow, complex-safe.
-
-    As :func:`separated_flow_rates` with the separation ``s = 1 - f`` (0 attached, so the
-    blade at rest is attached) and the static separation of the airfoil's tables at the
-    section's Mach number (:func:`kirchhoff`).
-    """
-    _, linear, _, _, slope, alpha0 = kirchhoff(coefficients, alpha_e, mach)
-    target = linear + np.pi * semichord * theta_dot / u
-    alpha_f = pressure_lift / slope + alpha0
-    f_st = kirchhoff(coefficients, alpha_f, mach)[2]
-    rate = u / semichord
-    return (rate / model.pressure_lag * (target - pressure_lift),
-            rate / model.separation_lag * ((1.0 - f_st) - separation))  # fmt: skip
+def dynamic_lift(cl, linear, separation):
+    """``C_La (alpha - alpha_0) (1 - s) + C_L,fs s`` of the separation ``s = 1 - f`` (-)."""
+    return linear * (1.0 - separation) + kirchhoff_point(cl, linear)[1] * separation

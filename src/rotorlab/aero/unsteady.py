@@ -244,18 +244,21 @@ def section_angle_offset(model: IndicialGreenberg, lag, ut, up, theta, theta_dot
     and fades where the stream is broadside; ``u_c / U = 1`` to second order in the angle.
     ``U = sqrt(U_T^2 + U_P^2 + u_floor^2)`` as in ``section_loads``.
     """
+    u, w = _lagged_downwash(model, ut, up, theta, theta_dot, semichord, u_floor)
+    return angle_offset(model, lag, w, u) * (ut * np.cos(theta) + up * np.sin(theta)) / u
+
+
+def _lagged_downwash(model, ut, up, theta, theta_dot, semichord, u_floor):
+    """``U`` and the lagged ``w`` (m/s): without the pitch-rate downwash no ``b Theta_dot``."""
     u = np.sqrt(ut * ut + up * up + u_floor * u_floor)
     rate = theta_dot if model.pitch_rate_downwash else 0.0 * theta_dot
-    w = normal_velocity(ut, up, theta, rate, semichord)
-    return angle_offset(model, lag, w, u) * (ut * np.cos(theta) + up * np.sin(theta)) / u
+    return u, normal_velocity(ut, up, theta, rate, semichord)
 
 
 def section_lag_rates(model: IndicialGreenberg, lag, ut, up, theta, theta_dot, semichord,
                       sound_speed, u_floor=1e-3) -> tuple:  # fmt: skip
     """:func:`lag_rates` of a section (m/s^2, a tuple), ``w`` and ``U`` as in :func:`section_angle_offset`."""
-    u = np.sqrt(ut * ut + up * up + u_floor * u_floor)
-    rate = theta_dot if model.pitch_rate_downwash else 0.0 * theta_dot
-    w = normal_velocity(ut, up, theta, rate, semichord)
+    u, w = _lagged_downwash(model, ut, up, theta, theta_dot, semichord, u_floor)
     return lag_rates(model, lag, w, u, semichord, sound_speed)
 
 

@@ -107,7 +107,8 @@ def pitching_airfoil(table, *, mean_deg, amplitude_deg, frequency_hz, speed, cho
         out = list(section_lag_rates(indicial, lag, u, 0.0, th, thd, b, sound_speed))
         if model == "separated":
             a_e = attached_angle(y, t)
-            out += list(separated_flow_rates(separated, static, y[..., n_lag], y[..., n_lag + 1],
+            out += list(separated_flow_rates(separated, static.lift_slope, static.alpha0,
+                                             static.f, y[..., n_lag], y[..., n_lag + 1],
                                              a_e, thd, u, b))  # fmt: skip
         else:
             out += [0.0 * th, 0.0 * th]
@@ -116,7 +117,8 @@ def pitching_airfoil(table, *, mean_deg, amplitude_deg, frequency_hz, speed, cho
     th0, thd0, _ = pitch(0.0)
     w0 = u * math.sin(th0) + b * thd0
     a0 = th0 + b * thd0 / u
-    y0 = np.array([w0] * n_lag + [static.lift_slope * (a0 - static.alpha0), float(static.f(a0))])
+    y0 = np.array([w0] * n_lag + [static.lift_slope * (a0 - static.alpha0),
+                                  1.0 - float(static.f(a0))])  # fmt: skip
     period = 1.0 / frequency_hz
     dt = period / steps_per_cycle
     keep = []
@@ -135,7 +137,7 @@ def pitching_airfoil(table, *, mean_deg, amplitude_deg, frequency_hz, speed, cho
     cl_nc = math.pi * b * thd / u + math.pi * b * b * thdd / (2 * u * u)
     cm_nc = -0.5 * math.pi * b * thd / u - 3 * math.pi / 16 * b * b * thdd / (u * u)
     if model == "separated":
-        cl_c = static.lift(a_e, y[:, n_lag + 1])
+        cl_c = static.lift(a_e, 1.0 - y[:, n_lag + 1])
     else:
         cl_c = at("cl", a_e)
     cd = at("cd", a_e) + (a_qs - a_e) * cl_c

@@ -266,63 +266,45 @@ def stability(
                 out[c] = vac_labels[int(np.argmax(mac[:, c]))]
         return out
 
-    lag_roots = 0
-    if method == "floquet" and first is not None:
-        avg = mixed_eigen(Mfull, Cbar, Kbar, first)
-        if invariant:
-            keep = ~avg.first_order_root
-            lag_roots = int(np.count_nonzero(first))
-            entries = [(avg.eigenvalues[k], avg.vectors[:n, k]) for k in np.flatnonzero(keep)]
+    if method == "floquet":
+        if settings.exact_coefficients:  # the periodic matrices at the integrator's nodes
+
+            def coefficients(psi):
+                return periodic_matrices(state, psi)
+
         else:
-            if settings.exact_coefficients:
-
-                def coefficients(psi):
-                    return periodic_matrices(state, psi)
-
+            coefficients = _interpolant(Mg, Cg, Kg)
+        extra = {}
+        if first is not None:
+            avg = mixed_eigen(Mfull, Cbar, Kbar, first)
+            extra["lag_state_roots"] = int(np.count_nonzero(first))
+            if invariant:
+                keep = ~avg.first_order_root
+                entries = [(avg.eigenvalues[k], avg.vectors[:n, k]) for k in np.flatnonzero(keep)]
             else:
-                coefficients = _interpolant(Mg, Cg, Kg)
+                entries, steps = _floquet_with_lag_states(
+                    coefficients, settings, avg, (Mfull, Cbar, Kbar), first, om, n, Mbar
+                )
+        else:
+            avg = quadratic_eigen(Mbar, Cbar, Kbar)
+            if invariant:
+                eta, vecs = avg.eigenvalues, avg.vectors
+                entries = [(eta[k], vecs[:, k]) for k in range(eta.size)]
+            else:
+                fastest = np.abs(avg.eigenvalues).max() / om  # cycles per rev
 
-            entries, lag_roots, steps = _floquet_with_lag_states(
-                coefficients, settings, avg, (Mfull, Cbar, Kbar), first, om, n, Mbar
-            )
+                def A(t):  # first-order system matrices at times t (s)
+                    return state_matrices(*coefficients(om * np.asarray(t)))
+
+                period = 2 * np.pi / om
+                phi, steps = settings.integrator.monodromy(A, period, fastest)
+                fl = floquet_from_monodromy(phi, period)
+                entries = _resolve_frequencies(fl, avg, om, Mbar, n)
         modes = _modes(entries, om, Mbar, energy_label, "blade")
-        extra = {"lag_state_roots": lag_roots}
         if not invariant:
             extra.update(floquet_integrator=settings.integrator.name, floquet_steps_per_rev=steps,
                          floquet_coefficients="exact" if settings.exact_coefficients
                          else "interpolated")  # fmt: skip
-    elif method == "floquet":
-        avg = quadratic_eigen(Mbar, Cbar, Kbar)
-        if invariant:
-            eta, vecs = avg.eigenvalues, avg.vectors
-            entries = [(eta[k], vecs[:, k]) for k in range(eta.size)]
-        else:
-            fastest = np.abs(avg.eigenvalues).max() / om  # cycles per rev
-            if settings.exact_coefficients:
-
-                def A(t):  # first-order system matrices at times t (s), linearized there
-                    return state_matrices(*periodic_matrices(state, om * np.asarray(t)))
-
-            else:
-                interpolant = _interpolant(Mg, Cg, Kg)
-
-                def A(t):  # first-order system matrices at times t (s)
-                    return state_matrices(*interpolant(om * t))
-
-            period = 2 * np.pi / om
-            phi, steps = settings.integrator.monodromy(A, period, fastest)
-            fl = floquet_from_monodromy(phi, period)
-            entries = _resolve_frequencies(fl, avg, om, Mbar, n)
-        modes = _modes(entries, om, Mbar, energy_label, "blade")
-        extra = (
-            {}
-            if invariant
-            else {
-                "floquet_integrator": settings.integrator.name,
-                "floquet_steps_per_rev": steps,
-                "floquet_coefficients": "exact" if settings.exact_coefficients else "interpolated",
-            }
-        )
     else:
         nb = model.n_blades
         pts = settings.mbc_points + (-settings.mbc_points) % nb
@@ -330,20 +312,17 @@ def stability(
         Mg, Cg, Kg = periodic_matrices(trim_result, grid)
         MF, CF, KF = averaged_fixed_frame(Mg, Cg, Kg, grid, nb, om)
         names = coordinate_names(nb)
-        if first is not None and dynamic_inflow is None:
-            lam_all, vec_all, lag_flags = _blockwise_eigen(MF, CF, KF, names, ns, first)
-            lag_roots = int(np.count_nonzero(first)) * nb
-            lam_all, vec_all = lam_all[~lag_flags], vec_all[:, ~lag_flags]
-            vec_all = vec_all.reshape(len(names), ns, -1)[:, :n].reshape(len(names) * n, -1)
-        elif dynamic_inflow is None:
-            lam_all, vec_all = _blockwise_eigen(MF, CF, KF, names, n)
         if dynamic_inflow is not None:
-            lam_all, vec_all, inflow_modes, _ = _with_dynamic_inflow(
+            lam_all, vec_all, inflow_modes = _with_dynamic_inflow(
                 state, dynamic_inflow, grid, MF, CF, KF, names
             )
-            if first is not None:
-                lag_roots = int(np.count_nonzero(first)) * nb
-                vec_all = vec_all.reshape(len(names), ns, -1)[:, :n].reshape(len(names) * n, -1)
+        elif first is not None:
+            lam_all, vec_all, lag_flags = _blockwise_eigen(MF, CF, KF, names, ns, first)
+            lam_all, vec_all = lam_all[~lag_flags], vec_all[:, ~lag_flags]
+        else:
+            lam_all, vec_all = _blockwise_eigen(MF, CF, KF, names, n)
+        if first is not None:  # the modal part of each coordinate's vector
+            vec_all = vec_all.reshape(len(names), ns, -1)[:, :n].reshape(len(names) * n, -1)
         entries, whirl = [], []
         for k in range(lam_all.size):
             if dynamic_inflow is not None and inflow_modes[k]:
@@ -358,7 +337,7 @@ def stability(
         modes = _modes(entries, om, Mbar, energy_label, None)
         extra = {"mbc_coordinates": names, "dynamic_inflow": dynamic_inflow is not None}
         if first is not None:
-            extra["lag_state_roots"] = lag_roots
+            extra["lag_state_roots"] = int(np.count_nonzero(first)) * nb
         if dynamic_inflow is not None:
             extra["inflow_modes"] = [
                 {"frequency_per_rev": abs(lam_all[k].imag) / om, "real_part_per_s": lam_all[k].real}
@@ -474,7 +453,7 @@ def _with_dynamic_inflow(state, model_choice, grid, MF, CF, KF, names):
     x = np.zeros((NQ, w.size), dtype=complex)  # the coordinates [Q_2, Q_1] of each vector
     x[two] = V[:n2]
     x[first] = V[2 * n2 : ny]
-    return w[keep], x[:, keep], kind_all[keep] == 1, int(np.count_nonzero(kind_all == 2))
+    return w[keep], x[:, keep], kind_all[keep] == 1
 
 
 def _resolve_frequencies(fl, avg, om, Mbar, n):
@@ -503,13 +482,8 @@ def _resolve_frequencies(fl, avg, om, Mbar, n):
             * np.real(x.conj() @ Mbar @ x)
         )
         j = int(np.argmax(mac))
-        target = abs(avg.eigenvalues[j].imag)
-        w0 = eta.imag
-        # every 1/rev branch up to the averaged mode's frequency and one beyond
-        top = int(np.ceil(target / om)) + 2
-        cands = np.array([s * w0 + kk * om for s in (1, -1) for kk in range(-1, top)])
-        cands = cands[cands >= -1e-9]
-        w = float(cands[np.argmin(np.abs(cands - target))])
+        # the 1/rev branch nearest the averaged mode's frequency
+        w = _branch(eta.imag, abs(avg.eigenvalues[j].imag), om)
         entries.append((complex(eta.real, abs(w)), x))
     return entries
 
@@ -529,8 +503,7 @@ def _floquet_with_lag_states(coefficients, settings, avg, averaged, first, om, n
     least 1e-3): there the lag multipliers are the smallest by a factor ``e^-25``
     whatever the blade (an inboard node at small radius has a slow lag root).  The last
     monodromy takes the steps the fastest averaged root needs (``averaged``: the
-    azimuth-averaged ``M, C, K``).  Returns the entries, the count left out (one per
-    state) and the steps per revolution.
+    azimuth-averaged ``M, C, K``).  Returns the entries and the steps per revolution.
     """
     period = 2 * np.pi / om
     M0, C0, K0 = averaged
@@ -553,8 +526,9 @@ def _floquet_with_lag_states(coefficients, settings, avg, averaged, first, om, n
             n_mid = settings.integrator.steps
             h = period / n_mid
             t = (np.arange(n_mid) + 0.5) * h
-            phi = np.eye(2 * int(np.count_nonzero(~first)) + int(np.count_nonzero(first)))
-            for e in expm(h * np.asarray(A(t))):
+            steps_exp = expm(h * np.asarray(A(t)))
+            phi = np.eye(steps_exp.shape[-1])
+            for e in steps_exp:
                 phi = e @ phi
             return np.linalg.eig(phi)
         fast = np.abs(np.linalg.eigvals(state_matrices(M0, C0, K0, first))).max() / om
@@ -568,8 +542,7 @@ def _floquet_with_lag_states(coefficients, settings, avg, averaged, first, om, n
     fl = FloquetResult(None, lam[keep], np.log(lam[keep].astype(complex)) / period, vec[:, keep])
     blade = ~avg.first_order_root
     blade_avg = _Averaged(avg.eigenvalues[blade], avg.vectors[:n, blade])
-    left_out = int(np.count_nonzero(flags))
-    return _resolve_by_assignment(fl, blade_avg, om, Mbar, n), left_out, steps[1.0]
+    return _resolve_by_assignment(fl, blade_avg, om, Mbar, n), steps[1.0]
 
 
 def _branch(w0, target, om):

@@ -16,6 +16,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+import re
 from importlib import resources
 
 import numpy as np
@@ -81,6 +82,29 @@ def read_dataset(name: str) -> dict:
         except ValueError:  # a text column (case, quantity)
             columns[n] = np.array(col)
     return {"columns": columns, "source": " ".join(header)}
+
+
+#: The S809 pitching cases bundled (``s809-dynamic-stall``).
+S809_CASES = ("C10l100AM20", "C10m100AM20")
+
+
+def s809_case(case: str) -> tuple[dict, dict]:
+    """Return a bundled S809 pitching case: its conditions and its measured samples.
+
+    Conditions (from the data set's header) as ``rotorlab.analyses.airfoil.
+    pitching_airfoil`` takes them: ``speed`` (m/s), ``chord`` (m), ``frequency_hz``,
+    ``mean_deg``, ``amplitude_deg``; samples in time order: ``alpha_deg``, ``cl``,
+    ``cd_pressure``, ``cm``.
+    """
+    if case not in S809_CASES:
+        raise KeyError(f"no S809 case {case!r}; bundled: {', '.join(S809_CASES)}")
+    data = read_dataset("s809-dynamic-stall")
+    m = re.search(case + r": V ([\d.]+) m/s, chord ([\d.]+) m, frequency ([\d.]+) Hz, mean "
+                  r"([\d.]+) deg, amplitude ([\d.]+) deg", data["source"])  # fmt: skip
+    names = ("speed", "chord", "frequency_hz", "mean_deg", "amplitude_deg")
+    sel = data["columns"]["case"] == case
+    measured = {k: data["columns"][k][sel] for k in ("alpha_deg", "cl", "cd_pressure", "cm")}
+    return dict(zip(names, map(float, m.groups()), strict=True)), measured
 
 
 def harmonics_of(psi_deg, values, n_max: int) -> dict:
