@@ -2,18 +2,22 @@
 
 For bo105-baseline and bo105-smart at mu = 0, 0.02, 0.05, 0.1 (shaft 0 deg), 0.15 (2 deg),
 0.25 (4 deg) and 0.35 (6 deg), T = 25 kN, hub moments 10 N m, 8 harmonics, the coupled
-trim with the default wake and with the closed one (``NearWake(shed=True,
-root_vortex=True)``), the refusal below ``CouplingSettings.min_advance_ratio`` lifted
-(``min_advance_ratio=0``), everything else default.  Printed as Markdown, a row per case:
+trim with the wakes asked for (``--wakes``): the default, the closed one
+(``NearWake(shed=True, root_vortex=True)``) and ``low_speed_wake()``'s, the refusal below
+``CouplingSettings.min_advance_ratio`` lifted (``min_advance_ratio=0``), everything else
+default.  Printed as Markdown, a row per case:
 whether it converged and in how many passes (or the last four unrelaxed control changes
 of the 20), the collective with the free wake and with the linear inflow it starts from,
 the wake's state in the last pass (converged, or the limit cycle its inflow is averaged
-over), in hover the induced power factor ``kappa`` (at least 1 for a real wake), and the
-wall time.  The per-pass histories are in each trim's ``history``
-(``FreeWakeTrimResult``; ``--json FILE`` writes them).
+over), the induced power factor ``kappa``: ``int lambda_i dC_T`` over the momentum ideal,
+in hover ``C_T^1.5 / sqrt 2`` (``induced_power_factor``) and in forward flight
+``C_T lambda_G`` with Glauert's ``lambda_G = C_T / (2 sqrt(mu^2 + (lambda_G +
+lambda_inf)^2))`` (``lambda_inf`` the free stream through the shaft plane); at least 1 for
+a real wake, 1.1-1.2 in hover for real rotors; and the wall time.  The per-pass histories
+are in each trim's ``history`` (``FreeWakeTrimResult``; ``--json FILE`` writes them).
 
     python3 scripts/freewake_advance_ratio_table.py [--rotors NAME ...] [--mu MU ...]
-                                                    [--json FILE]
+                                                    [--wakes NAME ...] [--json FILE]
 """
 
 from __future__ import annotations
@@ -25,7 +29,12 @@ import os
 import time
 
 from rotorlab.aero.freewake.wake import FreeWakeSettings, NearWake
-from rotorlab.analyses.freewake import CouplingSettings, free_wake_trim, induced_power_factor
+from rotorlab.analyses.freewake import (
+    CouplingSettings,
+    free_wake_trim,
+    induced_power_factor,
+    low_speed_wake,
+)
 from rotorlab.analyses.trim import TrimSettings, flight_condition
 from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import WindTunnelTrim
@@ -33,6 +42,28 @@ from rotorlab.errors import ConvergenceError
 
 TARGET = WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0)
 SHAFT = {0.15: 2.0, 0.25: 4.0, 0.35: 6.0}
+# name: (wake settings, coupling settings); the refusal at low speed lifted in all
+WAKES = {
+    "default": (FreeWakeSettings(), CouplingSettings(min_advance_ratio=0.0)),
+    "closed": (FreeWakeSettings(near_wake=NearWake(shed=True, root_vortex=True)),
+               CouplingSettings(min_advance_ratio=0.0)),
+    "low-speed": low_speed_wake(),
+}
+
+
+def _ideal_ratio(tr, mu):
+    """``lambda_h / lambda_G``: Glauert's ideal induced inflow over the hover one.
+
+    ``lambda_G = C_T / (2 sqrt(mu^2 + (lambda_G + lambda_inf)^2))``, ``lambda_inf`` the
+    free stream through the disk (shaft plane).
+    """
+    m = tr.model
+    ct = tr.thrust / (m.rho * math.pi * m.radius**2 * m.tip_speed**2)
+    lam_inf = float(tr.operating_point().free_stream_inflow)
+    lam_h = lam = math.sqrt(ct / 2)
+    for _ in range(100):
+        lam = ct / (2 * math.hypot(mu, lam + lam_inf))
+    return lam_h / lam
 
 
 def main():
@@ -41,6 +72,8 @@ def main():
     p.add_argument("--rotors", nargs="+", default=["bo105-baseline", "bo105-smart"])
     p.add_argument("--mu", nargs="+", type=float, default=[0, 0.02, 0.05, 0.1, 0.15, 0.25, 0.35])
     p.add_argument("--json", metavar="FILE", help="write the per-pass histories as JSON")
+    p.add_argument("--wakes", nargs="+", default=["default", "closed"], choices=list(WAKES),
+                   help="wake models: the default, the closed one, and low_speed_wake()'s")
     a = p.parse_args()
     print(f"{os.cpu_count()} CPUs\n")
     print("| rotor | mu | shaft, deg | wake | coupling | theta0 FW (linear), deg | wake in the "
@@ -51,15 +84,14 @@ def main():
         rotor = load_rotor(name)
         for mu in a.mu:
             shaft = SHAFT.get(mu, 0.0)
-            for label, near in (("default", NearWake()),
-                                ("closed", NearWake(shed=True, root_vortex=True))):  # fmt: skip
+            for label in a.wakes:
+                wake, coupling = WAKES[label]
                 t0 = time.perf_counter()
                 record = {"rotor": name, "mu": mu, "shaft_deg": shaft, "wake": label}
                 try:
                     fw = free_wake_trim(rotor, flight_condition(mu, shaft), TARGET,
                                         settings=TrimSettings(harmonics=8),
-                                        wake=FreeWakeSettings(near_wake=near),
-                                        coupling=CouplingSettings(min_advance_ratio=0.0))  # fmt: skip
+                                        wake=wake, coupling=coupling)  # fmt: skip
                 except ConvergenceError as exc:
                     passes = getattr(exc, "passes", None)
                     wall = time.perf_counter() - t0
@@ -79,7 +111,7 @@ def main():
                     state = f"converged ({h['wake_rms_change_per_R']:.1e} R)"
                 else:
                     state = f"limit cycle of {h['wake_cycle_sweeps']} sweeps, averaged"
-                kappa = f"{induced_power_factor(fw.trim):.3f}" if mu == 0 else "-"
+                kappa = f"{induced_power_factor(fw.trim) * _ideal_ratio(fw.trim, mu):.3f}"
                 th = math.degrees(fw.trim.controls["theta0"])
                 lin = math.degrees(fw.linear.controls["theta0"])
                 print(f"| {name} | {mu:g} | {shaft:g} | {label} | converged in "

@@ -73,13 +73,13 @@ def _diagnose(res) -> None:
 
 
 def run_case(name: str, mu: float, max_passes: int, near_age: float | None = None,
-             diagnose: bool = False, closed: bool = False, k1: float | None = None) -> str:  # fmt: skip
+             diagnose: bool = False, closed: bool = False, k1: float | None = None, own: bool = False) -> str:  # fmt: skip
     """Run one coupled trim; return it as a Markdown row."""
     rotor = load_rotor(name)
     t0 = time.perf_counter()
     coupling = CouplingSettings(min_advance_ratio=0.0, max_iter=max_passes)
     near = NearWake(age_deg=near_age or NearWake().age_deg, shed=closed, root_vortex=closed)
-    wake = FreeWakeSettings(near_wake=near, prescribed_early_descent=k1)
+    wake = FreeWakeSettings(near_wake=near, prescribed_early_descent=k1, own_wake_at_panels=own)
     try:
         res = free_wake_trim(rotor, flight_condition(mu, 0.0), TARGET, wake=wake,
                              settings=TrimSettings(harmonics=8), coupling=coupling)  # fmt: skip
@@ -118,6 +118,7 @@ def main():
                    help="diagnostic: hold the tip vortex before the first blade passage at "
                    "k1 R zeta below its release (R/rad; Landgrebe's k1 for the Bo105 at "
                    "25 kN is -0.0183)")  # fmt: skip
+    p.add_argument("--own-wake-at-panels", action="store_true")
     a = p.parse_args()
     sheet = f"inboard sheet kept {a.near_wake_age:g} deg" if a.near_wake_age else "default wake"
     sheet += ", closed (root vortex and shed over the whole wake)" if a.closed_wake else ""
@@ -129,7 +130,7 @@ def main():
     print("|---|---|---|---|---|---|---|---|")
     for mu in a.mu:
         print(run_case(a.rotor, mu, a.max_passes, a.near_wake_age, a.diagnose, a.closed_wake,
-                       a.prescribed_early_descent),
+                       a.prescribed_early_descent, a.own_wake_at_panels),
               flush=True)  # fmt: skip
 
 

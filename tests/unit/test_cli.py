@@ -234,7 +234,7 @@ def test_free_wake_trim_with_the_closed_wake_cli(capsys):
             "--inflow", "free-wake", "--closed-wake", "--json"]  # fmt: skip
     assert main(args) == 0
     near = json.loads(capsys.readouterr().out)["free_wake"]["wake"]["near_wake"]
-    assert near == {"age_deg": 30.0, "shed": True, "root_vortex": True}
+    assert near == {"panels": 10, "age_deg": 30.0, "shed": True, "root_vortex": True}
 
 
 def test_articulated_example_trims_and_is_stable_from_the_cli(capsys):

@@ -64,6 +64,9 @@ def test_tabulated_inflow_rejects_bad_tables(kwargs, field):
         (lambda: NearWake(panels=1), "panels"),
         (lambda: FarWake(length_radii=-1.0), "length_radii"),
         (lambda: FreeWakeSettings(average_sweeps=-1), "average_sweeps"),
+        (lambda: FreeWakeSettings(panel_circulation="peak"), "panel_circulation"),
+        (lambda: FreeWakeSettings(own_wake_at_panels=True, release_radius=0.95),
+         "release_radius"),
     ],
 )
 def test_settings_errors_name_the_field(make, name):
@@ -101,6 +104,25 @@ def test_kutta_joukowski_circulation_carries_the_thrust(forward_trim):
     ut = m.omega * r + smp.mu * m.tip_speed * np.sin(smp.psi)[:, None]
     thrust = (m.n_blades * m.rho * ut * smp.gamma_panels * dr).sum(axis=1).mean()
     assert thrust == pytest.approx(forward_trim.thrust, rel=0.02)
+
+
+def test_panel_mean_circulation_carries_the_thrust_on_ten_panels(forward_trim):
+    """10 panels: their mean circulation carries the blade's thrust (Kutta-Joukowski).
+
+    The centre value does not: the tip panel (0.92-1 R) holds the circulation at
+    0.96 R over its whole width, where the blade carries no lift outboard of the tip-loss
+    radius 0.97 R, 5 % or more thrust too much.
+    """
+    m = forward_trim.model
+    thrust = {}
+    for kind in ("mean", "centre"):
+        smp = sample_blade(forward_trim, 36, FreeWakeSettings(panel_circulation=kind))
+        r = 0.5 * (smp.edges_r[1:] + smp.edges_r[:-1])
+        ut = m.omega * r + smp.mu * m.tip_speed * np.sin(smp.psi)[:, None]
+        thrust[kind] = (m.n_blades * m.rho * ut * smp.gamma_panels * np.diff(smp.edges_r)
+                        ).sum(axis=1).mean()  # fmt: skip
+    assert thrust["mean"] == pytest.approx(forward_trim.thrust, rel=0.02)
+    assert thrust["centre"] > 1.05 * forward_trim.thrust
 
 
 def test_blades_wear_the_same_wake_shifted(forward_trim):
@@ -158,7 +180,26 @@ def test_cli_refuses_a_hover_free_wake_trim(capsys):
 
     assert main(["trim", "bo105-baseline", "--mu", "0", "--thrust", "25000", "--inflow",
                  "free-wake"]) == 2  # fmt: skip
-    assert "needs --mu >= 0.1 (got 0)" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "needs --mu >= 0.1 with the default wake (got 0)" in err
+    assert "--low-speed-wake" in err
+
+
+def test_cli_trims_in_hover_with_the_low_speed_wake(capsys):
+    """`--low-speed-wake` lifts the refusal; the JSON records that wake's settings."""
+    import json
+
+    from rotorlab.cli import main
+
+    assert main(["trim", "bo105-baseline", "--mu", "0", "--thrust", "25000", "--inflow",
+                 "free-wake", "--low-speed-wake", "--harmonics", "4", "--json"]) == 0  # fmt: skip
+    out = json.loads(capsys.readouterr().out)
+    assert out["free_wake"]["converged"]
+    wake = out["free_wake"]["wake"]
+    assert wake["own_wake_at_panels"] is True and wake["panel_circulation"] == "mean"
+    assert wake["near_wake"] == {"panels": 20, "age_deg": 720.0, "shed": True,
+                                 "root_vortex": True}  # fmt: skip
+    assert out["free_wake"]["relaxation"] == 0.5
 
 
 def test_coupling_settings_validate_min_advance_ratio():

@@ -78,18 +78,22 @@ class CouplingSettings:
     cycles_per_pass : int
         Whole limit cycles averaged in the passes after the one that found the cycle
         (default 1).
+    min_averaged_sweeps : int
+        At least this many sweeps (whole cycles) in those averages (default 0: just the
+        ``cycles_per_pass`` cycles).  Where the wake is chaotic rather than periodic (the
+        smart rotor at mu = 0.1 with the low-speed wake) the cycle found can be a few
+        sweeps long, and an average over a few of them is not steady.
     settle_sweeps : int
         Sweeps before the average in those passes: the wake is already on its cycle and
         takes up the small change of the blade (the relaxation 0.5 leaves 3 % of it after
         5 sweeps).
     min_advance_ratio : float
-        Lowest ``mu`` the coupled trim accepts (default 0.1).  Below it the coupling is
-        known to fail: in hover and at ``mu = 0.02`` it converges to a spurious state
-        (collective 6 deg above the linear-inflow trim, tip vortex 4.5-4.8 times the ideal
-        circulation, induced power factor below 1), at 0.05 and 0.1 it does not converge;
-        the closed wake (``NearWake(shed=True, root_vortex=True)``) converges from hover
-        to 0.05, but on tip-loaded states that are not physical either (docs/freewake.md,
-        "Coupling").  Lower it only to study that failure.
+        Lowest ``mu`` the coupled trim accepts (default 0.1).  Below it the coupling with
+        the default wake is known to fail: in hover and at ``mu = 0.02`` it converges to
+        a spurious state (collective 6 deg above the linear-inflow trim, induced power
+        factor below 1), at 0.05 and 0.1 it does not converge (docs/freewake.md,
+        "Coupling").  :func:`low_speed_wake` sets it to 0 with the wake model and coupling
+        that converge there.
     """
 
     tol_controls_deg: float = 0.01
@@ -100,6 +104,7 @@ class CouplingSettings:
     average_sweeps: int = 60
     cycles_per_pass: int = 1
     settle_sweeps: int = 5
+    min_averaged_sweeps: int = 0
     min_advance_ratio: float = 0.1
 
     def __post_init__(self):
@@ -111,19 +116,51 @@ class CouplingSettings:
             and (self.average_sweeps == 0 or self.average_sweeps >= 4)
             and self.cycles_per_pass >= 1
             and self.settle_sweeps >= 0
+            and self.min_averaged_sweeps >= 0
         ):
             raise ValueError(
                 "CouplingSettings: tol_controls_deg and tol_inflow must be > 0, max_iter >= 1, "
                 "relaxation in (0, 1], average_sweeps 0 or >= 4, cycles_per_pass >= 1 and "
                 f"settle_sweeps >= 0, got {self.tol_controls_deg}, {self.tol_inflow}, "
                 f"{self.max_iter}, {self.relaxation}, {self.average_sweeps}, "
-                f"{self.cycles_per_pass}, {self.settle_sweeps}"
+                f"{self.cycles_per_pass}, {self.settle_sweeps}, {self.min_averaged_sweeps}"
             )
         if not 0 <= self.min_advance_ratio <= 0.6:
             raise ValueError(
                 f"CouplingSettings.min_advance_ratio = {self.min_advance_ratio!r}: must be in "
                 "[0, 0.6]"
             )
+
+
+def low_speed_wake(
+    wake: FreeWakeSettings | None = None, coupling: CouplingSettings | None = None
+) -> tuple[FreeWakeSettings, CouplingSettings]:
+    """Return the wake model and coupling that trim from hover to mu = 0.35 (docs/freewake.md).
+
+    ``wake`` and ``coupling`` (defaults if omitted) with: the closed wake
+    (``NearWake(shed=True, root_vortex=True)``) with its inboard sheet kept over 720 deg,
+    so that neither the sheet's cut nor the ends of its lines feed the tip circulation
+    back into the inflow of the whole disk; 20 panels of panel-mean circulation
+    (``FreeWakeSettings.panel_circulation``), which carry the blade's lift; the lifting
+    line's own young wake seen at its panels (``FreeWakeSettings.own_wake_at_panels``),
+    so that the tip keeps its lifting-line relief; the coupling relaxed by 0.5 (a vortex
+    passing near the blade at low speed makes the unrelaxed passes overshoot) and, where
+    the wake settles into a limit cycle or is chaotic (mu = 0.1), averaged over 3 cycles
+    and at least 60 sweeps; and no refusal at low speed (``min_advance_ratio = 0``).
+    Measured (``scripts/freewake_advance_ratio_table.py --wakes low-speed``): the coupled
+    trims of both bundled rotors converge at mu = 0 .. 0.35, the hover induced power
+    factor 1.17.
+    """
+    wake = wake or FreeWakeSettings()
+    coupling = coupling or CouplingSettings()
+    near = dataclasses.replace(wake.near_wake or NearWake(), panels=20, age_deg=720.0,
+                               shed=True, root_vortex=True)  # fmt: skip
+    return (
+        dataclasses.replace(wake, near_wake=near, own_wake_at_panels=True,
+                            panel_circulation="mean"),
+        dataclasses.replace(coupling, relaxation=0.5, cycles_per_pass=3,
+                            min_averaged_sweeps=60, min_advance_ratio=0.0),
+    )  # fmt: skip
 
 
 @dataclass
@@ -179,6 +216,9 @@ class FreeWakeTrimResult:
                 "controls_deg": self.coupling.tol_controls_deg,
                 "inflow_rms": self.coupling.tol_inflow,
             },
+            "relaxation": self.coupling.relaxation,
+            "cycles_per_pass": self.coupling.cycles_per_pass,
+            "min_averaged_sweeps": self.coupling.min_averaged_sweeps,
             "wake": self.wake.to_dict(),
             "linear_inflow_controls_deg": {
                 k: math.degrees(v) for k, v in self.linear.controls.items()
@@ -223,7 +263,8 @@ def free_wake_trim(
             f"free-wake trim: advance ratio mu = {flight.advance_ratio:g} is below "
             f"CouplingSettings.min_advance_ratio = {coupling.min_advance_ratio:g}; at low speed "
             "and in hover the wake-trim coupling converges to a spurious state or not at all "
-            "(docs/freewake.md, 'The coupled hover trim').  Use a linear inflow, or a single "
+            "with the default wake (docs/freewake.md, 'Coupling').  Use low_speed_wake()'s "
+            "wake and coupling (the CLI's --low-speed-wake), a linear inflow, or a single "
             "wake at fixed circulation (rotorlab.aero.freewake.wake.solve_free_wake)"
         )
     t_linear = time.perf_counter()
@@ -254,7 +295,10 @@ def free_wake_trim(
             # The cycle is known: one whole cycle of it, after the wake has taken up the
             # new blade state (the inflow change between passes then shows how steady
             # the average is).
-            average = cycle * coupling.cycles_per_pass or average
+            if cycle:
+                # whole cycles, at least min_averaged_sweeps of them in all
+                reps = max(coupling.cycles_per_pass, -(-coupling.min_averaged_sweeps // cycle))
+                average = cycle * reps
             sweeps = coupling.settle_sweeps + average
         else:
             sweeps = wake.max_iter

@@ -108,7 +108,7 @@ def add_response_options(p) -> None:
         help="inflow model: linear (= drees), pitt-peters, coleman, uniform momentum, or "
         "free-wake (trim with Drees first, then free wake -> inflow -> re-trim until the "
         "controls and the inflow stop changing; stability freezes the converged inflow; "
-        "forward flight only, mu >= 0.1)",
+        "mu >= 0.1 with the default wake, any mu with --low-speed-wake)",
     )
     p.add_argument(
         "--wake-step",
@@ -131,6 +131,14 @@ def add_response_options(p) -> None:
         help="free wake: close its vorticity, a root vortex from the root cutout and shed "
         "segments over the whole wake, so that every vortex ring of it is closed (Kelvin); "
         "off by default (docs/freewake.md, 'The closed wake')",
+    )
+    p.add_argument(
+        "--low-speed-wake",
+        action="store_true",
+        help="free wake: the model and coupling that trim from hover to mu = 0.35 (any "
+        "--mu): the closed wake with its inboard sheet kept 720 deg, the lifting line's own "
+        "young wake seen at its panels, the coupling relaxed by 0.5 and averaged over 3 "
+        "limit cycles (docs/freewake.md, 'Hover and low speed')",
     )
     p.add_argument(
         "--aero",

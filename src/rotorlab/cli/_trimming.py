@@ -42,7 +42,7 @@ def trimmed(args, rotor, flight, target, progress=None):
             inflow=inflow_model(args), settings=settings, progress=progress,
         )  # fmt: skip
     from ..aero.freewake.wake import FreeWakeSettings, NearWake
-    from ..analyses.freewake import CouplingSettings, free_wake_trim
+    from ..analyses.freewake import CouplingSettings, free_wake_trim, low_speed_wake
 
     try:
         wake = FreeWakeSettings(
@@ -53,15 +53,19 @@ def trimmed(args, rotor, flight, target, progress=None):
         wake.azimuths(rotor.rotor.number_of_blades)
     except ValueError as exc:
         fail(f"--wake-step/--wake-turns: {exc}")
-    if flight.advance_ratio < CouplingSettings().min_advance_ratio:
+    coupling = CouplingSettings()
+    if getattr(args, "low_speed_wake", False):
+        wake, coupling = low_speed_wake(wake, coupling)
+    if flight.advance_ratio < coupling.min_advance_ratio:
         fail(
-            f"--inflow free-wake needs --mu >= {CouplingSettings().min_advance_ratio:g} "
-            f"(got {flight.advance_ratio:g}): in hover and at low speed the wake-trim coupling "
-            "converges to a spurious state or not at all (docs/freewake.md); use a linear inflow"
+            f"--inflow free-wake needs --mu >= {coupling.min_advance_ratio:g} with the default "
+            f"wake (got {flight.advance_ratio:g}): in hover and at low speed its wake-trim "
+            "coupling converges to a spurious state or not at all (docs/freewake.md); add "
+            "--low-speed-wake, or use a linear inflow"
         )
     return free_wake_trim(
         rotor, flight, target, structure=structure_settings(args), aero=aero(args),
-        settings=settings, wake=wake, progress=progress_line,
+        settings=settings, wake=wake, coupling=coupling, progress=progress_line,
     )  # fmt: skip
 
 

@@ -210,6 +210,23 @@ class FreeWakeSettings:
         vertical motion; everything else stays free.  With Landgrebe's ``k_1`` it shows
         what the coupling does when the young vortex descends as measured
         (docs/freewake.md, "Coupling"); it is no prediction of that descent.
+    own_wake_at_panels : bool
+        See the blade's own young wake as a lifting line does (default ``False``): its
+        trailed lines and tip vortex younger than the first blade passage (``2 pi / N_b``)
+        are seen at the panel centres (the control points of a vortex-lattice lifting
+        line, Katz & Plotkin, Low-Speed Aerodynamics, sec. 12.3) with their own cores and
+        interpolated linearly in radius to the airload nodes, instead of at the nodes
+        with the ``blade_core_radius_chord`` floor.  The floor is for vortices passing the
+        blade; applied to the blade's own trailers, half a panel (0.7 chord) from the
+        control points, it hides about half of the tip's self-induced downwash (the tip
+        relief of lifting-line theory), and the coupled hover trim settles with an
+        induced power factor below 1 (docs/freewake.md, "The lifting line's own wake").
+    panel_circulation : {"centre", "mean"}
+        Each panel's bound circulation: the nodal circulation interpolated at its centre
+        (default) or its mean over the panel.  At the centre, 10 panels shed the tip
+        panel's centre value over the whole outer 0.077 R, where the blade carries no lift
+        outboard of the tip-loss radius (0.97 R): the panels' Kutta-Joukowski thrust is
+        13 % above the blade's in hover.  The mean carries the blade's.
     kernel : {"auto", "cpu", "gpu"}
         Biot-Savart kernel: ``"auto"`` uses the GPU kernel for calls of at least 1e6
         interactions when a CUDA GPU is present (``rotorlab.aero.freewake.gpu``), the
@@ -237,6 +254,8 @@ class FreeWakeSettings:
     stall_sweeps: int = 0
     cycle_sweeps: int = 0
     prescribed_early_descent: float | None = None
+    own_wake_at_panels: bool = False
+    panel_circulation: str = "centre"
 
     def __post_init__(self):
         _check(0 < self.azimuth_step_deg <= 30, "FreeWakeSettings.azimuth_step_deg",
@@ -250,6 +269,12 @@ class FreeWakeSettings:
                self.release_radius, "in (0.5, 1.05] (r/R)")  # fmt: skip
         _check(self.initial_core_radius_chord > 0, "FreeWakeSettings.initial_core_radius_chord",
                self.initial_core_radius_chord, "> 0")  # fmt: skip
+        _check(self.panel_circulation in ("centre", "mean"), "FreeWakeSettings.panel_circulation",
+               self.panel_circulation, "'centre' or 'mean'")  # fmt: skip
+        _check(not self.own_wake_at_panels or self.release_radius == 1.0,
+               "FreeWakeSettings.release_radius", self.release_radius,
+               "1.0 with own_wake_at_panels (the tip vortex leaves the last panel edge, "
+               "which the control points are placed against)")  # fmt: skip
         _check(self.kernel in ("auto", "cpu", "gpu"), "FreeWakeSettings.kernel", self.kernel,
                "'auto', 'cpu' or 'gpu'")  # fmt: skip
         _check(self.tol > 0 and self.max_iter >= 1, "FreeWakeSettings.tol/max_iter",
@@ -341,7 +366,15 @@ def sample_blade(trim_result, n: int, settings: FreeWakeSettings) -> BladeSample
     E = settings.near_wake.panels if settings.near_wake is not None else 10
     edges_r = np.linspace(cut, R, E + 1)
     centres = 0.5 * (edges_r[1:] + edges_r[:-1])
-    g_panels = np.stack([np.interp(centres, r[span], g[span]) for g in gamma])
+    if settings.panel_circulation == "mean":
+        # The panel's mean of the interpolated nodal circulation: the panels then carry
+        # the blade's Kutta-Joukowski lift, also the tip panel, part of which lies
+        # outboard of the tip-loss radius.
+        m = 16
+        sub = edges_r[:-1, None] + np.diff(edges_r)[:, None] * (np.arange(m) + 0.5) / m
+        g_panels = np.stack([np.interp(sub, r[span], g[span]).mean(axis=1) for g in gamma])
+    else:
+        g_panels = np.stack([np.interp(centres, r[span], g[span]) for g in gamma])
     vert = beam.precone * (r - beam.root) + z["w"]
     lag = z["v"]
 
@@ -486,10 +519,13 @@ class FreeWakeSolution:
                 float(self.average_spread) if np.isfinite(self.average_spread) else None
             ),
             "stalled_at": self.stalled_at,
+            "own_wake_at_panels": self.settings.own_wake_at_panels,
+            "panel_circulation": self.settings.panel_circulation,
             "near_wake": (
                 None
                 if self.settings.near_wake is None
                 else {
+                    "panels": self.settings.near_wake.panels,
                     "age_deg": self.settings.near_wake.age_deg,
                     "shed": self.settings.near_wake.shed,
                     "root_vortex": self.settings.near_wake.root_vortex,
@@ -680,6 +716,22 @@ def solve_free_wake(
     if root_shed is not None:
         ending.append((slice(K + 1, None), *(a[g_rows] for a in root_shed)))
 
+    # The lifting line's own young wake at its control points (own_wake_at_panels): the
+    # reference blade's tip vortex and sheet to the first passage, added there and taken
+    # out of the floored node sum.
+    own = None
+    if st.own_wake_at_panels:
+        Kp = min(n // Nb, J + F)  # to the first blade passage
+        cps = 0.5 * (sample.edges[:, 1:] + sample.edges[:, :-1])
+        x_n = sample.x_nodes * R
+        if nw is not None:
+            ks = min(K, Kp)
+            own = [a[g_rows, :ks].reshape(n_eval, -1, *a.shape[3:]) for a in (nw_a, nw_b)]
+            own += [a[g_rows, :ks].reshape(n_eval, -1) for a in (nw_g, nw_rc)]
+        else:
+            own = [np.zeros((n_eval, 0, 3)), np.zeros((n_eval, 0, 3)), np.zeros((n_eval, 0)),
+                   np.zeros((n_eval, 0))]
+
     def velocities(P, v_far, markers=True, nodes=True):
         """Marker velocities (n, J + 1, 3) and blade-node induced velocity (n, J_nodes).
 
@@ -715,6 +767,15 @@ def solve_free_wake(
         if nodes:
             rc = np.maximum(src[3], blade_core)
             w = velocity(sample.nodes[g_rows], *src[:3], rc, st.core)[..., 2]
+            if own is not None:
+                tip = [full[g_rows, :Kp], full[g_rows, 1 : Kp + 1], g_seg[g_rows, :Kp],
+                       np.broadcast_to(rc_tip[:Kp], (n_eval, Kp))]
+                o = [np.concatenate([a, b], axis=1) for a, b in zip(tip, own, strict=True)]
+                w_floor = velocity(sample.nodes[g_rows], *o[:3], np.maximum(o[3], blade_core),
+                                   st.core)[..., 2]
+                w_cp = velocity(cps[g_rows], *o, st.core)[..., 2]
+                w_cp = np.stack([np.interp(x_n, centres, wc) for wc in w_cp])
+                w = w - w_floor + w_cp
             if axisym:
                 w = np.broadcast_to(w[0], sample.nodes.shape[:2]).copy()
         return V, w
