@@ -11,6 +11,7 @@ linear trim's momentum value, and the wall time.
 
     python3 scripts/freewake_low_speed.py [--rotor NAME] [--mu MU ...] [--max-passes N]
                                           [--near-wake-age DEG] [--closed-wake]
+                                          [--own-wake-at-panels]
 
 ``--near-wake-age`` keeps the inboard trailed sheet over that wake age instead of the
 default 30 deg (``NearWake.age_deg``; 720 or 1440 keep it over the whole free wake).
@@ -21,6 +22,8 @@ passage at ``K1 R zeta`` below its release (``FreeWakeSettings.prescribed_early_
 a diagnostic): what the coupling does if the young vortex descends as Landgrebe measured.  Each converged row also gives, in hover, the induced
 power factor ``kappa`` (``induced_power_factor``; at least 1 for any real wake) and the
 tip panel's bound circulation over its inboard neighbour's at psi = 0.
+``--own-wake-at-panels`` sees the blade's own young wake at its panels' control points
+(``FreeWakeSettings.own_wake_at_panels``; ``low_speed_wake()`` has it, with more).
 ``--diagnose`` prints, for each converged case, the bound circulation of the free-wake
 trim against the linear trim's, the wake's induced inflow along the blade, and the tip
 vortex's radius and height (over the blade's tip, in the blade's frame) up to the first
@@ -118,7 +121,9 @@ def main():
                    help="diagnostic: hold the tip vortex before the first blade passage at "
                    "k1 R zeta below its release (R/rad; Landgrebe's k1 for the Bo105 at "
                    "25 kN is -0.0183)")  # fmt: skip
-    p.add_argument("--own-wake-at-panels", action="store_true")
+    p.add_argument("--own-wake-at-panels", action="store_true",
+                   help="FreeWakeSettings(own_wake_at_panels=True): the lifting line sees its "
+                   "own young wake at its panels' centres, without the blade-core floor")  # fmt: skip
     a = p.parse_args()
     sheet = f"inboard sheet kept {a.near_wake_age:g} deg" if a.near_wake_age else "default wake"
     sheet += ", closed (root vortex and shed over the whole wake)" if a.closed_wake else ""

@@ -65,6 +65,7 @@ def test_tabulated_inflow_rejects_bad_tables(kwargs, field):
         (lambda: FarWake(length_radii=-1.0), "length_radii"),
         (lambda: FreeWakeSettings(average_sweeps=-1), "average_sweeps"),
         (lambda: FreeWakeSettings(panel_circulation="peak"), "panel_circulation"),
+        (lambda: FreeWakeSettings(kutta_joukowski_lift="all"), "kutta_joukowski_lift"),
         (lambda: FreeWakeSettings(own_wake_at_panels=True, release_radius=0.95),
          "release_radius"),
     ],
@@ -123,6 +124,34 @@ def test_panel_mean_circulation_carries_the_thrust_on_ten_panels(forward_trim):
                         ).sum(axis=1).mean()  # fmt: skip
     assert thrust["mean"] == pytest.approx(forward_trim.thrust, rel=0.02)
     assert thrust["centre"] > 1.05 * forward_trim.thrust
+
+
+def test_circulatory_kutta_joukowski_circulation_is_bounded_by_the_speed():
+    """``|Gamma| <= c U C_L,max / 2`` at every node: attached lift needs speed (mu = 0.35).
+
+    Kutta-Joukowski of the circulatory lift ``rho U^2 c C_L / 2`` is ``U c C_L / 2``; with
+    ``C_L,max = 2`` (no airfoil carries more) that bounds the circulation near the
+    reverse-flow boundary, where ``U`` vanishes.  With the apparent-mass lift counted the
+    bound fails there (``Gamma = -4.2 m^2/s`` at ``U_T = 0.015 Omega R``).
+    """
+    tr = trim(load_rotor("bo105-smart"), flight_condition(0.35, 6.0),
+              WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0),
+              settings=TrimSettings(harmonics=4))  # fmt: skip
+    m = tr.model
+    psi, op, z, _ = tr.blade_airloads(36)
+    ut, up, _, _ = m.section_velocities(z, psi, op)
+    keep = m.station_order
+    span = keep[m.aero_weight[keep] > 0]
+    r, speed = m.beam.r[span], np.hypot(ut, up)[:, span]
+    excess = {}
+    for lift in ("circulatory", "total"):
+        st = FreeWakeSettings(near_wake=NearWake(panels=400), kutta_joukowski_lift=lift)
+        smp = sample_blade(tr, 36, st)
+        centres = 0.5 * (smp.edges_r[1:] + smp.edges_r[:-1])
+        u = np.stack([np.interp(centres, r, s) for s in speed])
+        excess[lift] = float(np.max(np.abs(smp.gamma_panels) - 0.5 * smp.chord * 2.0 * u))
+    assert excess["circulatory"] < 0.0
+    assert excess["total"] > 1.0
 
 
 def test_blades_wear_the_same_wake_shifted(forward_trim):

@@ -17,6 +17,7 @@ import math
 import numpy as np
 import pytest
 
+from rotorlab.aero.freewake.wake import FreeWakeSettings
 from rotorlab.analyses.freewake import free_wake_trim, induced_power_factor, low_speed_wake
 from rotorlab.analyses.trim import TrimSettings, flight_condition
 from rotorlab.definition import load_rotor
@@ -27,9 +28,10 @@ SEED = WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0)
 
 @pytest.fixture(scope="module")
 def low_speed():
-    wake, coupling = low_speed_wake()
+    """Hover with the default 10 deg wake steps (axisymmetric: 1 s); mu = 0.05 with 15 deg."""
     out = {}
-    for mu in (0.0, 0.05):
+    for mu, step in ((0.0, 10.0), (0.05, 15.0)):
+        wake, coupling = low_speed_wake(FreeWakeSettings(azimuth_step_deg=step))
         out[mu] = free_wake_trim(load_rotor("bo105-baseline"), flight_condition(mu, 0.0), SEED,
                                  settings=TrimSettings(harmonics=8), wake=wake,
                                  coupling=coupling)  # fmt: skip

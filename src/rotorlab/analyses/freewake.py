@@ -146,7 +146,8 @@ def low_speed_wake(
     so that the tip keeps its lifting-line relief; the coupling relaxed by 0.5 (a vortex
     passing near the blade at low speed makes the unrelaxed passes overshoot) and, where
     the wake settles into a limit cycle or is chaotic (mu = 0.1), averaged over 3 cycles
-    and at least 60 sweeps; and no refusal at low speed (``min_advance_ratio = 0``).
+    and at least 60 sweeps, with 30 passes allowed (mu = 0.1 takes 16-19); and no refusal
+    at low speed (``min_advance_ratio = 0``).
     Measured (``scripts/freewake_advance_ratio_table.py --wakes low-speed``): the coupled
     trims of both bundled rotors converge at mu = 0 .. 0.35, the hover induced power
     factor 1.17.
@@ -157,9 +158,11 @@ def low_speed_wake(
                                shed=True, root_vortex=True)  # fmt: skip
     return (
         dataclasses.replace(wake, near_wake=near, own_wake_at_panels=True,
-                            panel_circulation="mean"),
+                            panel_circulation="mean", kutta_joukowski_lift="circulatory",
+                            tol=min(wake.tol, 5e-4)),
         dataclasses.replace(coupling, relaxation=0.5, cycles_per_pass=3,
-                            min_averaged_sweeps=60, min_advance_ratio=0.0),
+                            min_averaged_sweeps=60, min_advance_ratio=0.0,
+                            max_iter=max(coupling.max_iter, 30)),
     )  # fmt: skip
 
 

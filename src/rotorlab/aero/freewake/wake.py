@@ -59,6 +59,8 @@ of rolled-up wake models is the inboard vortex of Landgrebe's and Kocurek's hove
 
 from __future__ import annotations
 
+import copy
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -227,6 +229,13 @@ class FreeWakeSettings:
         panel's centre value over the whole outer 0.077 R, where the blade carries no lift
         outboard of the tip-loss radius (0.97 R): the panels' Kutta-Joukowski thrust is
         13 % above the blade's in hover.  The mean carries the blade's.
+    kutta_joukowski_lift : {"total", "circulatory"}
+        The section lift whose Kutta-Joukowski circulation ``L' / (rho U)`` the wake
+        carries: all of it (default), or the circulatory part only (the section model's
+        apparent-mass terms off).  The apparent-mass lift does not vanish with ``U``: at
+        the reverse-flow boundary (mu = 0.35, psi = 220 deg, 0.24 R: ``U_T = 0.015 Omega
+        R``) the total gives ``Gamma = -4.2 m^2/s``, which no attached section can carry
+        at that speed.
     kernel : {"auto", "cpu", "gpu"}
         Biot-Savart kernel: ``"auto"`` uses the GPU kernel for calls of at least 1e6
         interactions when a CUDA GPU is present (``rotorlab.aero.freewake.gpu``), the
@@ -256,6 +265,7 @@ class FreeWakeSettings:
     prescribed_early_descent: float | None = None
     own_wake_at_panels: bool = False
     panel_circulation: str = "centre"
+    kutta_joukowski_lift: str = "total"
 
     def __post_init__(self):
         _check(0 < self.azimuth_step_deg <= 30, "FreeWakeSettings.azimuth_step_deg",
@@ -269,6 +279,9 @@ class FreeWakeSettings:
                self.release_radius, "in (0.5, 1.05] (r/R)")  # fmt: skip
         _check(self.initial_core_radius_chord > 0, "FreeWakeSettings.initial_core_radius_chord",
                self.initial_core_radius_chord, "> 0")  # fmt: skip
+        _check(self.kutta_joukowski_lift in ("total", "circulatory"),
+               "FreeWakeSettings.kutta_joukowski_lift", self.kutta_joukowski_lift,
+               "'total' or 'circulatory'")  # fmt: skip
         _check(self.panel_circulation in ("centre", "mean"), "FreeWakeSettings.panel_circulation",
                self.panel_circulation, "'centre' or 'mean'")  # fmt: skip
         _check(not self.own_wake_at_panels or self.release_radius == 1.0,
@@ -354,7 +367,18 @@ def sample_blade(trim_result, n: int, settings: FreeWakeSettings) -> BladeSample
     tr = trim_result
     model = tr.model
     beam = model.beam
-    psi, op, z, (fy, fz, _) = tr.blade_airloads(n)
+    if settings.kutta_joukowski_lift == "circulatory":
+        # Apparent-mass lift carries no bound circulation; near U = 0 (the reverse-flow
+        # boundary) it would make L' / (rho U) spike.
+        model = copy.copy(model)
+        section = dataclasses.replace(model.aero.section, noncirculatory=False)
+        model.aero = dataclasses.replace(model.aero, section=section)
+        psi = 2 * np.pi * np.arange(n) / n
+        q, qd, qdd = tr.hb.samples(model.omega, psi)
+        op = tr.operating_point()
+        z, (fy, fz, _) = model.blade_airloads(q, qd, qdd, psi, op)
+    else:
+        psi, op, z, (fy, fz, _) = tr.blade_airloads(n)
     ut, up, _, _ = model.section_velocities(z, psi, op)
     u2 = ut * ut + up * up
     gamma = (fz * ut - fy * up) / (model.rho * u2)  # (n, nodes)
@@ -521,6 +545,7 @@ class FreeWakeSolution:
             "stalled_at": self.stalled_at,
             "own_wake_at_panels": self.settings.own_wake_at_panels,
             "panel_circulation": self.settings.panel_circulation,
+            "kutta_joukowski_lift": self.settings.kutta_joukowski_lift,
             "near_wake": (
                 None
                 if self.settings.near_wake is None
