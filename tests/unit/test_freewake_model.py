@@ -210,7 +210,7 @@ def test_cli_refuses_a_hover_free_wake_trim(capsys):
     assert main(["trim", "bo105-baseline", "--mu", "0", "--thrust", "25000", "--inflow",
                  "free-wake"]) == 2  # fmt: skip
     err = capsys.readouterr().err
-    assert "needs --mu >= 0.1 with the default wake (got 0)" in err
+    assert "needs --mu >= 0.1 without --low-speed-wake (got 0)" in err
     assert "--low-speed-wake" in err
 
 
@@ -226,9 +226,55 @@ def test_cli_trims_in_hover_with_the_low_speed_wake(capsys):
     assert out["free_wake"]["converged"]
     wake = out["free_wake"]["wake"]
     assert wake["own_wake_at_panels"] is True and wake["panel_circulation"] == "mean"
+    assert wake["kutta_joukowski_lift"] == "circulatory"
     assert wake["near_wake"] == {"panels": 20, "age_deg": 720.0, "shed": True,
                                  "root_vortex": True}  # fmt: skip
     assert out["free_wake"]["relaxation"] == 0.5
+
+
+def test_low_speed_wake_options_need_the_free_wake_and_two_turns(capsys):
+    """The wake flags without --inflow free-wake, or the 720 deg sheet on a short wake: exit 2."""
+    from rotorlab.analyses.freewake import low_speed_wake
+    from rotorlab.cli import main
+
+    assert main(["trim", "bo105-baseline", "--mu", "0", "--thrust", "25000",
+                 "--low-speed-wake"]) == 2  # fmt: skip
+    assert "--low-speed-wake: a free-wake option, needs --inflow free-wake" in (
+        capsys.readouterr().err
+    )
+    assert main(["trim", "bo105-baseline", "--mu", "0.35", "--shaft-deg", "6", "--thrust",
+                 "25000", "--inflow", "free-wake", "--low-speed-wake", "--wake-turns",
+                 "1"]) == 2  # fmt: skip
+    assert "free_turns = 1: must be >= 2" in capsys.readouterr().err
+    with pytest.raises(ValueError, match=r"free_turns = 0\.5"):
+        low_speed_wake(FreeWakeSettings(free_turns=0.5))
+
+
+def test_limit_cycle_averages_hold_at_least_min_averaged_sweeps():
+    """After the pass that finds a cycle, each pass averages whole cycles, at least the minimum.
+
+    mu = 0.15 (the seed case's limit cycle of about 30 sweeps): with
+    ``min_averaged_sweeps = 100`` every later pass averages 4 whole cycles.
+    """
+    from rotorlab.analyses.freewake import CouplingSettings, free_wake_trim
+    from rotorlab.errors import ConvergenceError
+
+    coupling = CouplingSettings(min_averaged_sweeps=100)
+    try:
+        res = free_wake_trim(load_rotor("bo105-baseline"), flight_condition(0.15, 2.0),
+                             WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0),
+                             settings=TrimSettings(harmonics=4), coupling=coupling)  # fmt: skip
+        history = res.history
+    except ConvergenceError as exc:  # the records are what is checked
+        history = exc.passes
+    found = [k for k, h in enumerate(history) if h["wake_cycle_sweeps"]]
+    assert found, "no limit cycle found"
+    later = history[found[0] + 1 :]
+    assert later
+    for h in later:
+        cycle = h["wake_cycle_sweeps"]
+        assert h["wake_averaged_sweeps"] % cycle == 0
+        assert h["wake_averaged_sweeps"] >= 100 > h["wake_averaged_sweeps"] - cycle
 
 
 def test_coupling_settings_validate_min_advance_ratio():

@@ -7,7 +7,7 @@ inflow in hover, ``sqrt(C_T / 2)``, and in forward flight Glauert's
 the least induced power a wake can have.  The default wake's coupled hover
 trim settles with kappa 0.95 and the collective 6 deg above the linear-inflow trim's, the
 closed wake's with a 720 deg sheet but the lifting line's own wake floored at kappa 1.04
-(docs/freewake.md, "Hover and low speed"): both fail the first test.
+(docs/freewake.md, "Hover and low speed"): both converge, and fail the kappa test.
 """
 
 from __future__ import annotations

@@ -146,14 +146,20 @@ def low_speed_wake(
     so that the tip keeps its lifting-line relief; the coupling relaxed by 0.5 (a vortex
     passing near the blade at low speed makes the unrelaxed passes overshoot) and, where
     the wake settles into a limit cycle or is chaotic (mu = 0.1), averaged over 3 cycles
-    and at least 60 sweeps, with 30 passes allowed (mu = 0.1 takes 16-19); and no refusal
-    at low speed (``min_advance_ratio = 0``).
+    and at least 60 sweeps, with 30 passes allowed (the measured trims take up to 19, at
+    mu = 0.35); and no refusal at low speed (``min_advance_ratio = 0``).  Needs at least 2
+    free turns.
     Measured (``scripts/freewake_advance_ratio_table.py --wakes low-speed``): the coupled
     trims of both bundled rotors converge at mu = 0 .. 0.35, the hover induced power
     factor 1.17.
     """
     wake = wake or FreeWakeSettings()
     coupling = coupling or CouplingSettings()
+    if wake.free_turns < 2:
+        raise ValueError(
+            f"low_speed_wake: FreeWakeSettings.free_turns = {wake.free_turns:g}: must be >= 2 "
+            "(the closed wake's 720 deg sheet needs a longer tip vortex to roll up beside)"
+        )
     near = dataclasses.replace(wake.near_wake or NearWake(), panels=20, age_deg=720.0,
                                shed=True, root_vortex=True)  # fmt: skip
     return (

@@ -137,8 +137,9 @@ def add_response_options(p) -> None:
         action="store_true",
         help="free wake: the model and coupling that trim from hover to mu = 0.35 (any "
         "--mu): the closed wake with its inboard sheet kept 720 deg, the lifting line's own "
-        "young wake seen at its panels, the coupling relaxed by 0.5 and averaged over 3 "
-        "limit cycles (docs/freewake.md, 'Hover and low speed')",
+        "young wake seen at its panels, panel-mean circulation of the circulatory lift, "
+        "the coupling relaxed by 0.5 and averaged over 3 limit cycles and at least 60 "
+        "sweeps; needs --wake-turns >= 2 (docs/freewake.md, 'Hover and low speed')",
     )
     p.add_argument(
         "--aero",

@@ -36,6 +36,12 @@ def trimmed(args, rotor, flight, target, progress=None):
     from ..analyses.trim import trim
 
     settings = trim_settings(args)
+    wake_flags = [f for f, on in (("--closed-wake", getattr(args, "closed_wake", False)),
+                                  ("--low-speed-wake", getattr(args, "low_speed_wake", False)))
+                  if on]  # fmt: skip
+    if args.inflow != "free-wake" and wake_flags:
+        fail(f"{', '.join(wake_flags)}: a free-wake option, needs --inflow free-wake "
+             f"(got --inflow {args.inflow})")  # fmt: skip
     if args.inflow != "free-wake":
         return trim(
             rotor, flight, target, structure=structure_settings(args), aero=aero(args),
@@ -55,13 +61,16 @@ def trimmed(args, rotor, flight, target, progress=None):
         fail(f"--wake-step/--wake-turns: {exc}")
     coupling = CouplingSettings()
     if getattr(args, "low_speed_wake", False):
-        wake, coupling = low_speed_wake(wake, coupling)
+        try:
+            wake, coupling = low_speed_wake(wake, coupling)
+        except ValueError as exc:
+            fail(f"--low-speed-wake/--wake-turns: {exc}")
     if flight.advance_ratio < coupling.min_advance_ratio:
         fail(
-            f"--inflow free-wake needs --mu >= {coupling.min_advance_ratio:g} with the default "
-            f"wake (got {flight.advance_ratio:g}): in hover and at low speed its wake-trim "
-            "coupling converges to a spurious state or not at all (docs/freewake.md); add "
-            "--low-speed-wake, or use a linear inflow"
+            f"--inflow free-wake needs --mu >= {coupling.min_advance_ratio:g} without "
+            f"--low-speed-wake (got {flight.advance_ratio:g}): in hover and at low speed the "
+            "default and the closed wake's coupling converges to a spurious state or not at "
+            "all (docs/freewake.md); add --low-speed-wake, or use a linear inflow"
         )
     return free_wake_trim(
         rotor, flight, target, structure=structure_settings(args), aero=aero(args),
