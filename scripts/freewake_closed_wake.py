@@ -19,30 +19,41 @@ hub moments 10 N m, 8 harmonics), the 3/rev C_n M^2 at 0.87 R that a 1 deg 3/rev
 (phase 300 deg) adds with the linear inflow and with each wake: a shed wake should take
 some of it away (the rotor's lift deficiency, Loewy, J. Aero. Sci. 24(2), 1957).
 
-    python3 scripts/freewake_closed_wake.py [--cases BL MN MV]
+    python3 scripts/freewake_closed_wake.py [--cases BL MN MV] [--wakes default closed
+                                            low-speed] [--skip-bo105]
+
+``--wakes low-speed`` adds ``low_speed_wake()``'s wake and coupling (docs/freewake.md,
+"Hover and low speed").
 """
 
 from __future__ import annotations
 
 import argparse
 import cmath
+import dataclasses
 import math
 import os
 import time
 
 from rotorlab.aero.freewake.wake import FreeWakeSettings, NearWake
-from rotorlab.analyses.freewake import CouplingSettings, free_wake_trim
+from rotorlab.analyses.freewake import CouplingSettings, free_wake_trim, low_speed_wake
 from rotorlab.analyses.trim import TrimSettings, trim
 from rotorlab.analyses.validation import hart2_comparison, hart2_vortex_comparison
 from rotorlab.definition import load_rotor
 from rotorlab.definition.study import load_study
 from rotorlab.errors import ConvergenceError
 
+NEAR = {"default": NearWake(), "closed": NearWake(shed=True, root_vortex=True)}
+
 
 def main():
     """Print the table."""
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--cases", nargs="+", default=["BL", "MN", "MV"])
+    p.add_argument("--wakes", nargs="+", default=["default", "closed"],
+                   choices=["default", "closed", "low-speed"],
+                   help="the wakes compared: the default, the closed one, low_speed_wake()'s")
+    p.add_argument("--skip-bo105", action="store_true", help="leave out the Bo105 3/rev check")
     a = p.parse_args()
     print(f"{os.cpu_count()} CPUs\n")
     print("| case | wake | theta_0, theta_1c, theta_1s (deg) | passes | wall s | C_n M^2 mean "
@@ -57,13 +68,15 @@ def main():
         lin = trim(rotor, study.flights[0], study.target,
                    settings=TrimSettings(harmonics=num.harmonics))  # fmt: skip
         third[(case, "linear")] = _third(hart2_comparison(lin, case)["comparisons"]["cn_m2"])
-        for label, near in (("default", NearWake()),
-                            ("closed", NearWake(shed=True, root_vortex=True))):  # fmt: skip
+        for label in a.wakes:
             wake = FreeWakeSettings(azimuth_step_deg=num.wake_step_deg,
-                                    free_turns=num.wake_turns, near_wake=near)  # fmt: skip
+                                    free_turns=num.wake_turns, near_wake=NEAR.get(label))  # fmt: skip
+            base = CouplingSettings()
+            if label == "low-speed":
+                wake, base = low_speed_wake(wake, base)
             t0 = time.perf_counter()
             fw, note = None, ""
-            for coupling in (CouplingSettings(), CouplingSettings(cycles_per_pass=8)):
+            for coupling in (base, dataclasses.replace(base, cycles_per_pass=8)):
                 try:
                     fw = free_wake_trim(rotor, study.flights[0], study.target, wake=wake,
                                         settings=TrimSettings(harmonics=num.harmonics),
@@ -90,7 +103,7 @@ def main():
     if "BL" in a.cases and "MN" in a.cases:
         print("\n| 3/rev C_n M^2 the HHC adds (MN - BL) | amplitude | phase, deg |")
         print("|---|---|---|")
-        for label in ("measured", "linear", "default", "closed"):
+        for label in ("measured", "linear", *a.wakes):
             if ("BL", label) not in third and label != "measured":
                 continue
             if label != "measured" and ("MN", label) not in third:
@@ -101,7 +114,8 @@ def main():
             else:
                 d = third[("MN", label)][0] - third[("BL", label)][0]
             print(f"| {label} | {abs(d):.4f} | {math.degrees(cmath.phase(d)) % 360:.0f} |")
-    _bo105_hhc()
+    if not a.skip_bo105:
+        _bo105_hhc()
 
 
 def _third(c):

@@ -541,8 +541,8 @@ def identify_inflow_gains(
     and loads (``rotorlab.aero.dynamic_inflow``): the bound circulation of the trimmed
     blade ``Gamma(r, psi)`` is perturbed by ``+-epsilon Gamma_bar(r) s(psi)`` with
     ``s = 1, cos psi, sin psi`` (``Gamma_bar`` its azimuthal mean), the wake re-solved from
-    the converged geometry for each (averaged over two whole cycles of its limit cycle
-    where it has one), and the change of its induced inflow fitted by
+    the converged geometry for each (averaged over whole cycles of its limit cycle where
+    it has one, two at least and at least 60 sweeps), and the change of its induced inflow fitted by
     ``l_0 + x (l_1c cos psi + l_1s sin psi)``.  The load change of each perturbation
     follows from Kutta-Joukowski, ``dF_z = rho U_T dGamma dr`` with
     ``U_T = Omega r + mu Omega R sin psi``, as ``[C_T, C_c, C_s]``.  Central differences of
@@ -611,6 +611,9 @@ def identify_inflow_gains(
         )
 
     cycle = wake.cycle_sweeps
+    # whole cycles, two at least and 60 sweeps at least (a chaotic wake's cycles can be a
+    # few sweeps long, CouplingSettings.min_averaged_sweeps)
+    averaged = cycle * max(2, -(-60 // cycle)) if cycle else 0
     near = st.near_wake
     if closed:
         near = dataclasses.replace(near or NearWake(), shed=True, root_vortex=True)
@@ -619,9 +622,9 @@ def identify_inflow_gains(
         near_wake=near,
         axisymmetric_hover=False,
         stall_sweeps=0,
-        average_sweeps=2 * cycle if cycle else 0,
+        average_sweeps=averaged,
         cycle_sweeps=cycle,
-        max_iter=(15 + 2 * cycle) if cycle else st.max_iter,
+        max_iter=(15 + averaged) if cycle else st.max_iter,
     )
     dl, dF = np.zeros((3, 3)), np.zeros((3, 3))
     means: list = []
