@@ -20,6 +20,12 @@ vortex and shed segments over the whole wake, ``NearWake(shed=True, root_vortex=
 
     python3 scripts/freewake_inflow_gains.py
     python3 scripts/freewake_inflow_gains.py --shed
+    python3 scripts/freewake_inflow_gains.py --low-speed
+
+``--low-speed`` identifies the gains (closed, as by default) about ``low_speed_wake()``'s
+coupled trims of bo105-baseline in hover and at mu = 0.25 (shaft 4 deg): the hover state
+on which the coupled trim converges with a real rotor's induced power (docs/freewake.md,
+"Hover and low speed").
 
 ``--shed`` prints each case identified open without and with the shed segments of the
 near-wake lattice in the wake itself (``NearWake(shed=True)``; in hover with the sheet
@@ -42,7 +48,12 @@ import numpy as np
 from rotorlab.aero.dynamic_inflow import PittPeters
 from rotorlab.aero.freewake.wake import FreeWakeSettings, NearWake, sample_blade, solve_free_wake
 from rotorlab.aero.inflow import LinearInflow
-from rotorlab.analyses.freewake import CouplingSettings, free_wake_trim, identify_inflow_gains
+from rotorlab.analyses.freewake import (
+    CouplingSettings,
+    free_wake_trim,
+    identify_inflow_gains,
+    low_speed_wake,
+)
 from rotorlab.analyses.trim import TrimSettings, flight_condition, trim
 from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import WindTunnelTrim
@@ -187,13 +198,38 @@ def _pitt_peters(linear) -> np.ndarray:
     return pp
 
 
+def _low_speed_table():
+    """Gains about ``low_speed_wake()``'s coupled trims (``--low-speed``)."""
+    t0, _ = _start("| case | free wake L | Pitt-Peters L | diagonal, free wake / Pitt-Peters "
+                   "| cyclic test | wake's mean inflow / trim's |", 6)  # fmt: skip
+    wake, coupling = low_speed_wake()
+    for name, mu, tilt in (("bo105-baseline", 0.0, 0.0), ("bo105-baseline", 0.25, 4.0)):
+        fw = free_wake_trim(load_rotor(name), flight_condition(mu, tilt), SEED, wake=wake,
+                            settings=TrimSettings(harmonics=8), coupling=coupling)  # fmt: skip
+        ident = identify_inflow_gains(fw.trim, fw.wake)
+        L, ref = ident["gains"], _pitt_peters(fw.linear)
+        ratio = " / ".join(f"{a / b:.2f}" for a, b in zip(np.diag(L), np.diag(ref), strict=True))
+        cells = _row(f"{name}, mu = {mu}", L, fw.linear).split(" | ")
+        test = _cyclic_test(L, ref) if mu == 0 else "-"
+        lam = ident["mean_inflow"] / ident["trim_mean_inflow"]
+        print(f"{cells[0]} | {cells[1]} | {cells[2]} | {ratio} | {test} | {lam:.3f} |",
+              flush=True)  # fmt: skip
+    print(f"\n{time.perf_counter() - t0:.0f} s")
+
+
 def main():
-    """Print the table (``--shed``: the tables without and with the shed wake)."""
+    """Print the table (``--shed``, ``--low-speed``: the other tables)."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--shed", action="store_true",
                         help="compare the wake without and with shed segments")  # fmt: skip
-    if parser.parse_args().shed:
+    parser.add_argument("--low-speed", action="store_true",
+                        help="the gains about low_speed_wake()'s coupled trims")  # fmt: skip
+    args = parser.parse_args()
+    if args.shed:
         _shed_tables()
+        return
+    if args.low_speed:
+        _low_speed_table()
         return
     t0, lin = _start("| case | identified | free wake L | Pitt-Peters L | diagonal, free wake / "
                      "Pitt-Peters | cyclic test | wake's mean inflow / trim's |", 7)  # fmt: skip
