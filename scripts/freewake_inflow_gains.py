@@ -25,7 +25,8 @@ vortex and shed segments over the whole wake, ``NearWake(shed=True, root_vortex=
 ``--low-speed`` identifies the gains (closed, as by default) about ``low_speed_wake()``'s
 coupled trims of bo105-baseline in hover and at mu = 0.25 (shaft 4 deg): the hover state
 on which the coupled trim converges with a real rotor's induced power (docs/freewake.md,
-"Hover and low speed").
+"Hover and low speed"); and at mu = 0.25 again with ``own_wake_at_panels`` off (the
+blade's own young wake seen through the blade-core floor, as by default).
 
 ``--shed`` prints each case identified open without and with the shed segments of the
 near-wake lattice in the wake itself (``NearWake(shed=True)``; in hover with the sheet
@@ -203,13 +204,18 @@ def _low_speed_table():
     t0, _ = _start("| case | free wake L | Pitt-Peters L | diagonal, free wake / Pitt-Peters "
                    "| cyclic test | wake's mean inflow / trim's |", 6)  # fmt: skip
     wake, coupling = low_speed_wake()
-    for name, mu, tilt in (("bo105-baseline", 0.0, 0.0), ("bo105-baseline", 0.25, 4.0)):
-        fw = free_wake_trim(load_rotor(name), flight_condition(mu, tilt), SEED, wake=wake,
+    floored = dataclasses.replace(wake, own_wake_at_panels=False)
+    for name, mu, tilt, st, note in (
+        ("bo105-baseline", 0.0, 0.0, wake, ""),
+        ("bo105-baseline", 0.25, 4.0, wake, ""),
+        ("bo105-baseline", 0.25, 4.0, floored, ", own wake floored"),
+    ):
+        fw = free_wake_trim(load_rotor(name), flight_condition(mu, tilt), SEED, wake=st,
                             settings=TrimSettings(harmonics=8), coupling=coupling)  # fmt: skip
         ident = identify_inflow_gains(fw.trim, fw.wake)
         L, ref = ident["gains"], _pitt_peters(fw.linear)
         ratio = " / ".join(f"{a / b:.2f}" for a, b in zip(np.diag(L), np.diag(ref), strict=True))
-        cells = _row(f"{name}, mu = {mu}", L, fw.linear).split(" | ")
+        cells = _row(f"{name}, mu = {mu}{note}", L, fw.linear).split(" | ")
         test = _cyclic_test(L, ref) if mu == 0 else "-"
         lam = ident["mean_inflow"] / ident["trim_mean_inflow"]
         print(f"{cells[0]} | {cells[1]} | {cells[2]} | {ratio} | {test} | {lam:.3f} |",
