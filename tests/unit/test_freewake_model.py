@@ -132,7 +132,7 @@ def test_circulatory_kutta_joukowski_circulation_is_bounded_by_the_speed():
     Kutta-Joukowski of the circulatory lift ``rho U^2 c C_L / 2`` is ``U c C_L / 2``; with
     ``C_L,max = 2`` (no airfoil carries more) that bounds the circulation near the
     reverse-flow boundary, where ``U`` vanishes.  With the apparent-mass lift counted the
-    bound fails there (``Gamma = -4.2 m^2/s`` at ``U_T = 0.015 Omega R``).
+    bound fails there by more than 1 m^2/s.
     """
     tr = trim(load_rotor("bo105-smart"), flight_condition(0.35, 6.0),
               WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0),

@@ -233,9 +233,9 @@ class FreeWakeSettings:
         The section lift whose Kutta-Joukowski circulation ``L' / (rho U)`` the wake
         carries: all of it (default), or the circulatory part only (the section model's
         apparent-mass terms off).  The apparent-mass lift does not vanish with ``U``: at
-        the reverse-flow boundary (mu = 0.35, psi = 220 deg, 0.24 R: ``U_T = 0.015 Omega
-        R``) the total gives ``Gamma = -4.2 m^2/s``, which no attached section can carry
-        at that speed.
+        the reverse-flow boundary (mu = 0.35) the total gives the root sections more
+        circulation than an attached section can carry at that speed, ``c U C_L,max / 2``
+        (tests/unit/test_freewake_model.py).
     kernel : {"auto", "cpu", "gpu"}
         Biot-Savart kernel: ``"auto"`` uses the GPU kernel for calls of at least 1e6
         interactions when a CUDA GPU is present (``rotorlab.aero.freewake.gpu``), the
