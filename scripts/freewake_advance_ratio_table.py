@@ -51,19 +51,16 @@ WAKES = {
 }
 
 
-def _ideal_ratio(tr, mu):
+def _ideal_ratio(fw):
     """``lambda_h / lambda_G``: Glauert's ideal induced inflow over the hover one.
 
+    ``lambda_G`` is the linear-inflow trim's momentum inflow, at the same thrust:
     ``lambda_G = C_T / (2 sqrt(mu^2 + (lambda_G + lambda_inf)^2))``, ``lambda_inf`` the
     free stream through the disk (shaft plane).
     """
-    m = tr.model
-    ct = tr.thrust / (m.rho * math.pi * m.radius**2 * m.tip_speed**2)
-    lam_inf = float(tr.operating_point().free_stream_inflow)
-    lam_h = lam = math.sqrt(ct / 2)
-    for _ in range(100):
-        lam = ct / (2 * math.hypot(mu, lam + lam_inf))
-    return lam_h / lam
+    m = fw.trim.model
+    ct = fw.trim.thrust / (m.rho * math.pi * m.radius**2 * m.tip_speed**2)
+    return math.sqrt(ct / 2) / fw.linear.lambda_i
 
 
 def main():
@@ -111,7 +108,7 @@ def main():
                     state = f"converged ({h['wake_rms_change_per_R']:.1e} R)"
                 else:
                     state = f"limit cycle of {h['wake_cycle_sweeps']} sweeps, averaged"
-                kappa = f"{induced_power_factor(fw.trim) * _ideal_ratio(fw.trim, mu):.3f}"
+                kappa = f"{induced_power_factor(fw.trim) * _ideal_ratio(fw):.3f}"
                 th = math.degrees(fw.trim.controls["theta0"])
                 lin = math.degrees(fw.linear.controls["theta0"])
                 print(f"| {name} | {mu:g} | {shaft:g} | {label} | converged in "

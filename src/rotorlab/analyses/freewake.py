@@ -305,9 +305,8 @@ def free_wake_trim(
             # new blade state (the inflow change between passes then shows how steady
             # the average is).
             if cycle:
-                # whole cycles, at least min_averaged_sweeps of them in all
-                reps = max(coupling.cycles_per_pass, -(-coupling.min_averaged_sweeps // cycle))
-                average = cycle * reps
+                average = _whole_cycles(cycle, coupling.cycles_per_pass,
+                                        coupling.min_averaged_sweeps)  # fmt: skip
             sweeps = coupling.settle_sweeps + average
         else:
             sweeps = wake.max_iter
@@ -417,6 +416,11 @@ def free_wake_trim(
     return FreeWakeTrimResult(trim=current, linear=linear, wake=solution, history=history,
                               converged=converged, coupling=coupling, linear_time_s=t_linear,
                               wall_time_s=time.perf_counter() - t0)  # fmt: skip
+
+
+def _whole_cycles(cycle: int, cycles: int, sweeps: int) -> int:
+    """Sweeps in an average of whole limit cycles: ``cycles`` at least, ``sweeps`` at least."""
+    return cycle * max(cycles, -(-sweeps // cycle))
 
 
 def _previous_table(inflow: TabulatedInflow, previous: TrimResult) -> np.ndarray:
@@ -611,9 +615,8 @@ def identify_inflow_gains(
         )
 
     cycle = wake.cycle_sweeps
-    # whole cycles, two at least and 60 sweeps at least (a chaotic wake's cycles can be a
-    # few sweeps long, CouplingSettings.min_averaged_sweeps)
-    averaged = cycle * max(2, -(-60 // cycle)) if cycle else 0
+    # a chaotic wake's cycles can be a few sweeps long (CouplingSettings.min_averaged_sweeps)
+    averaged = _whole_cycles(cycle, 2, 60) if cycle else 0
     near = st.near_wake
     if closed:
         near = dataclasses.replace(near or NearWake(), shed=True, root_vortex=True)

@@ -141,14 +141,15 @@ class TrimResult:
             higher_harmonic_pitch=self.flight.hhc,
         )
 
-    def blade_airloads(self, n_psi: int):
+    def blade_airloads(self, n_psi: int, model=None):
         """Return one blade's section loads at ``n_psi`` azimuths of the trimmed state.
 
         ``(psi, op, z, (F_y, F_z, M))``: the azimuths ``psi_k = 2 pi k / n_psi`` (rad), the
         operating point, the nodal kinematics and the loads per unit span
-        (:meth:`RotorModel.blade_airloads`).
+        (:meth:`RotorModel.blade_airloads`).  ``model``: another model of the same blade
+        to take the loads from (e.g. other section aerodynamics); default the trim's.
         """
-        model = self.model
+        model = self.model if model is None else model
         psi = 2 * np.pi * np.arange(n_psi) / n_psi
         q, qd, qdd = self.hb.samples(model.omega, psi)
         op = self.operating_point()

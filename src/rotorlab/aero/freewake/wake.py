@@ -221,14 +221,15 @@ class FreeWakeSettings:
         with the ``blade_core_radius_chord`` floor.  The floor is for vortices passing the
         blade; applied to the blade's own trailers, half a panel (0.7 chord) from the
         control points, it hides about half of the tip's self-induced downwash (the tip
-        relief of lifting-line theory), and the coupled hover trim settles with an
-        induced power factor below 1 (docs/freewake.md, "The lifting line's own wake").
+        relief of lifting-line theory), and the coupled hover trim settles with too small
+        an induced power factor (docs/freewake.md, "Hover and low speed").
     panel_circulation : {"centre", "mean"}
         Each panel's bound circulation: the nodal circulation interpolated at its centre
         (default) or its mean over the panel.  At the centre, 10 panels shed the tip
         panel's centre value over the whole outer 0.077 R, where the blade carries no lift
         outboard of the tip-loss radius (0.97 R): the panels' Kutta-Joukowski thrust is
-        13 % above the blade's in hover.  The mean carries the blade's.
+        more than 5 % above the blade's in a linear trim, 13-29 % in the coupled hover
+        states of docs/freewake.md.  The mean carries the blade's.
     kutta_joukowski_lift : {"total", "circulatory"}
         The section lift whose Kutta-Joukowski circulation ``L' / (rho U)`` the wake
         carries: all of it (default), or the circulatory part only (the section model's
@@ -373,12 +374,7 @@ def sample_blade(trim_result, n: int, settings: FreeWakeSettings) -> BladeSample
         model = copy.copy(model)
         section = dataclasses.replace(model.aero.section, noncirculatory=False)
         model.aero = dataclasses.replace(model.aero, section=section)
-        psi = 2 * np.pi * np.arange(n) / n
-        q, qd, qdd = tr.hb.samples(model.omega, psi)
-        op = tr.operating_point()
-        z, (fy, fz, _) = model.blade_airloads(q, qd, qdd, psi, op)
-    else:
-        psi, op, z, (fy, fz, _) = tr.blade_airloads(n)
+    psi, op, z, (fy, fz, _) = tr.blade_airloads(n, model)
     ut, up, _, _ = model.section_velocities(z, psi, op)
     u2 = ut * ut + up * up
     gamma = (fz * ut - fy * up) / (model.rho * u2)  # (n, nodes)
