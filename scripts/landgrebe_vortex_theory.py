@@ -1,0 +1,134 @@
+"""Does Landgrebe's measured hover wake move as its own tip vortices make it move? (docs/freewake.md)
+
+An independent check of the free wake's disagreement with Landgrebe's generalized wake
+(J. AHS 17(4), 1972; ``rotorlab.analyses.validation.landgrebe_tip_vortex``): the
+axisymmetric ring model of ``rotorlab.analyses.vortex_rings`` (exact ring fields by
+elliptic integrals and Kelvin's self-induced speed; no code shared with the free wake)
+puts one ring of ``-Gamma`` per blade passage on Landgrebe's tip-vortex trajectory for
+bo105-baseline in hover (4 blades, twist -8 deg) at 12.5, 25 and 37.5 kN, 40 turns long,
+and gives the axial speed of the vortex there: before the first blade passage (ages
+10-80 deg, mean) against his ``k_1 Omega R``, and after it (180, 360, 720 deg) against
+his ``k_2 Omega R``.  All speeds are linear in ``Gamma``; the tables give them for the
+tip-vortex strength the model's coupled trim sheds (``low_speed_wake()``, as
+``Gamma / Gamma_ideal`` with ``Gamma_ideal = 2 T / (N_b rho Omega R^2)``, the uniform
+circulation of an ideal rotor), and the strength at which the rings would move as
+Landgrebe measured.  The blade's bound-circulation peak of the linear (uniform-inflow)
+trim is given beside as the strength a blade without the wake's local upwash sheds.  The
+ring cores are the free wake's (0.1 chord at release, Squire growth with delta 5000), and
+the early speed also with a 0.02-chord core (a faster Kelvin speed, the thinnest measured
+young cores).  Only the tip vortices: the bound vortices average to radial lines (no
+axial velocity) and the inboard sheet is left out (in the free wake it adds -0.6 to -0.9
+m/s at the young vortex, ``scripts/freewake_hover_budget.py``).
+
+A second table checks the ring model against the free wake itself: the tip-vortex-only
+hover wake (no inboard sheet, local induction on) of the 25 kN linear trim, relaxed at
+fixed circulation, and the ring model on that wake's own trajectory and strength.
+
+    python3 scripts/landgrebe_vortex_theory.py
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from rotorlab.aero.freewake.wake import (
+    FreeWakeSettings,
+    core_radii,
+    sample_blade,
+    solve_free_wake,
+)
+from rotorlab.aero.inflow import UniformInflow
+from rotorlab.analyses.freewake import free_wake_trim, low_speed_wake
+from rotorlab.analyses.trim import TrimSettings, flight_condition, solidity, trim
+from rotorlab.analyses.validation import landgrebe_tip_vortex
+from rotorlab.analyses.vortex_rings import ring_stack_descent
+from rotorlab.definition import load_rotor
+from rotorlab.definition.flight import WindTunnelTrim
+
+TWIST = -8.0
+EARLY = np.radians(np.arange(10, 90, 10))
+LATE = np.radians([180.0, 360.0, 720.0])
+TURNS = 40
+
+
+def main() -> None:
+    """Print the two tables."""
+    rotor = load_rotor("bo105-baseline")
+    wake, coupling = low_speed_wake()
+    st = FreeWakeSettings()
+    print("Landgrebe's trajectory in the ring model (speeds m/s, negative down):\n")
+    print("| thrust, kN | C_T/sigma | Gamma/Gamma_ideal: linear trim's peak, coupled trim's tip vortex "
+          "| early: rings (0.02 c core), mean 10-80 deg | early: Landgrebe k_1 Omega R "
+          "| Gamma/Gamma_ideal for k_1 | later: rings at 180, 360, 720 deg | later: Landgrebe k_2 Omega R "
+          "| Gamma/Gamma_ideal for k_2 at 180, 360, 720 deg |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|---|")
+    for thrust in (12500.0, 25000.0, 37500.0):
+        target = WindTunnelTrim(thrust=thrust, roll_moment=10.0, pitch_moment=10.0)
+        lin = trim(rotor, flight_condition(0.0, 0.0), target, inflow=UniformInflow())
+        m = lin.model
+        R, om, nb = m.radius, m.omega, m.n_blades
+        g_ideal = 2 * thrust / (nb * m.rho * om * R**2)
+        peak = float(np.max(sample_blade(lin, wake.azimuths(nb), wake).gamma_panels[0]))
+        fw = free_wake_trim(rotor, flight_condition(0.0, 0.0), target,
+                            settings=TrimSettings(harmonics=8), wake=wake,
+                            coupling=coupling)  # fmt: skip
+        g_tip = float(np.mean(fw.wake.gamma_tip))
+        ct = thrust / (m.rho * math.pi * R**2 * m.tip_speed**2)
+        sigma = solidity(m)
+        _, _, k1, k2 = landgrebe_tip_vortex(ct, sigma, nb, TWIST, 0.0)
+
+        def traj(age):
+            r, z, _, _ = landgrebe_tip_vortex(ct, sigma, nb, TWIST, age)
+            return r * R, z * R
+
+        chord = float(np.interp(0.75 * R, m.beam.r, m.chord))
+
+        def core(age):
+            return float(core_radii(st, chord, om, np.array([age]))[0])
+
+        top = 2 * np.pi * TURNS
+        early, _, _ = ring_stack_descent(traj, EARLY, nb, g_tip, core, top)
+        thin, _, _ = ring_stack_descent(traj, EARLY, nb, g_tip, 0.02 * chord, top)
+        late, _, _ = ring_stack_descent(traj, LATE, nb, g_tip, core, top)
+        v1, v2 = k1 * m.tip_speed, k2 * m.tip_speed
+        need1 = g_tip * v1 / np.mean(thin) / g_ideal
+        need2 = g_tip * v2 / late / g_ideal
+        print(f"| {thrust / 1000:g} | {ct / sigma:.3f} | {peak / g_ideal:.2f}, {g_tip / g_ideal:.2f} "
+              f"| {np.mean(early):+.2f} ({np.mean(thin):+.2f}) | {v1:+.2f} | {need1:.1f} "
+              f"| {', '.join(f'{v:+.2f}' for v in late)} | {v2:+.2f} "
+              f"| {', '.join(f'{g:.2f}' for g in need2)} |")  # fmt: skip
+
+    print("\nThe ring model on the free wake's own trajectory (25 kN linear trim, tip vortex "
+          "only, local induction; m/s):\n")  # fmt: skip
+    target = WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0)
+    lin = trim(rotor, flight_condition(0.0, 0.0), target, inflow=UniformInflow())
+    om = lin.model.omega
+    st = FreeWakeSettings(free_turns=4.0, near_wake=None, relaxation=0.3, local_induction=True)
+    smp = sample_blade(lin, st.azimuths(4), st)
+    sol = solve_free_wake(smp, st)
+    P = np.concatenate([sol.geometry[0], sol.far[0]], axis=0)
+    n = sol.psi.size
+    d = 2 * np.pi / n
+    ages = np.arange(P.shape[0]) * d
+    r, z = np.hypot(P[:, 0], P[:, 1]), P[:, 2]
+
+    def own(age):
+        return np.interp(age, ages, r), np.interp(age, ages, z)
+
+    g = float(np.mean(sol.gamma_tip))
+    print(f"(converged: {sol.converged}, {len(sol.history)} sweeps, Gamma = {g:.2f} m^2/s)\n")
+    print("| wake age, deg | free wake dz/dt | ring model | free wake / rings |")
+    print("|---|---|---|---|")
+    for deg in (270, 360, 450, 540, 630):
+        j = deg * n // 360
+        vz = (z[j + 1] - z[j - 1]) / (2 * d) * om
+        v, _, _ = ring_stack_descent(own, [math.radians(deg)], 4, g,
+                                     lambda a: float(core_radii(st, smp.chord, om, np.array([a]))[0]),
+                                     ages[-1])  # fmt: skip
+        print(f"| {deg} | {vz:+.2f} | {v[0]:+.2f} | {vz / v[0]:.3f} |")
+
+
+if __name__ == "__main__":
+    main()
