@@ -1,4 +1,6 @@
-"""Does Landgrebe's measured hover wake move as its own tip vortices make it move? (docs/freewake.md)
+"""Whether Landgrebe's measured hover wake moves as its own tip vortices make it move.
+
+For docs/freewake.md.
 
 An independent check of the free wake's disagreement with Landgrebe's generalized wake
 (J. AHS 17(4), 1972; ``rotorlab.analyses.validation.landgrebe_tip_vortex``): the
@@ -53,6 +55,21 @@ LATE = np.radians([180.0, 360.0, 720.0])
 TURNS = 40
 
 
+def landgrebe_trajectory(ct: float, sigma: float, nb: int, radius: float):
+    """Landgrebe's tip vortex ``age -> (r, z)`` (m) for the ring model."""
+
+    def traj(age):
+        r, z, _, _ = landgrebe_tip_vortex(ct, sigma, nb, TWIST, age)
+        return r * radius, z * radius
+
+    return traj
+
+
+def free_wake_core(settings: FreeWakeSettings, chord: float, omega: float):
+    """Return the free wake's tip-vortex core ``age -> r_c`` (m)."""
+    return lambda age: float(core_radii(settings, chord, omega, np.array([age]))[0])
+
+
 def main() -> None:
     """Print the two tables."""
     rotor = load_rotor("bo105-baseline")
@@ -79,24 +96,21 @@ def main() -> None:
         sigma = solidity(m)
         _, _, k1, k2 = landgrebe_tip_vortex(ct, sigma, nb, TWIST, 0.0)
 
-        def traj(age):
-            r, z, _, _ = landgrebe_tip_vortex(ct, sigma, nb, TWIST, age)
-            return r * R, z * R
-
+        traj = landgrebe_trajectory(ct, sigma, nb, R)
         chord = float(np.interp(0.75 * R, m.beam.r, m.chord))
-
-        def core(age):
-            return float(core_radii(st, chord, om, np.array([age]))[0])
-
+        core = free_wake_core(st, chord, om)
         top = 2 * np.pi * TURNS
         early, _, _ = ring_stack_descent(traj, EARLY, nb, g_tip, core, top)
         thin, _, _ = ring_stack_descent(traj, EARLY, nb, g_tip, 0.02 * chord, top)
         late, _, _ = ring_stack_descent(traj, LATE, nb, g_tip, core, top)
         v1, v2 = k1 * m.tip_speed, k2 * m.tip_speed
+        # The speeds are linear in Gamma: the strength at which the rings move as measured
+        # (none where they rise).
         need1 = g_tip * v1 / np.mean(thin) / g_ideal
+        need1 = f"{need1:.1f}" if need1 > 0 else "none (the rings rise)"
         need2 = g_tip * v2 / late / g_ideal
         print(f"| {thrust / 1000:g} | {ct / sigma:.3f} | {peak / g_ideal:.2f}, {g_tip / g_ideal:.2f} "
-              f"| {np.mean(early):+.2f} ({np.mean(thin):+.2f}) | {v1:+.2f} | {need1:.1f} "
+              f"| {np.mean(early):+.2f} ({np.mean(thin):+.2f}) | {v1:+.2f} | {need1} "
               f"| {', '.join(f'{v:+.2f}' for v in late)} | {v2:+.2f} "
               f"| {', '.join(f'{g:.2f}' for g in need2)} |")  # fmt: skip
 
@@ -125,8 +139,7 @@ def main() -> None:
         j = deg * n // 360
         vz = (z[j + 1] - z[j - 1]) / (2 * d) * om
         v, _, _ = ring_stack_descent(own, [math.radians(deg)], 4, g,
-                                     lambda a: float(core_radii(st, smp.chord, om, np.array([a]))[0]),
-                                     ages[-1])  # fmt: skip
+                                     free_wake_core(st, smp.chord, om), ages[-1])  # fmt: skip
         print(f"| {deg} | {vz:+.2f} | {v[0]:+.2f} | {vz / v[0]:.3f} |")
 
 
