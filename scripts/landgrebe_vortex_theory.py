@@ -22,9 +22,14 @@ young cores).  Only the tip vortices: the bound vortices average to radial lines
 axial velocity) and the inboard sheet is left out (in the free wake it adds -0.6 to -0.9
 m/s at the young vortex, ``scripts/freewake_hover_budget.py``).
 
-A second table checks the ring model against the free wake itself: the tip-vortex-only
-hover wake (no inboard sheet, local induction on) of the 25 kN linear trim, relaxed at
-fixed circulation, and the ring model on that wake's own trajectory and strength.
+Two more tables check the ring model.  Against helices: the 25 kN case's four helical tip
+vortices on Landgrebe's trajectory, 40 turns in straight segments of 0.5 deg (0.002 deg
+within 5 deg of the point), the vortex's own filament cut off within Moore & Saffman's
+``delta = 0.642 r_c`` of the point (the cut-off length that gives Kelvin's speed for a
+uniform-vorticity core; Saffman, Vortex Dynamics, sec. 11.2), at the early ages.  Against
+the free wake itself: the tip-vortex-only hover wake (no inboard sheet, local induction
+on) of the 25 kN linear trim, relaxed at fixed circulation, and the ring model on that
+wake's own trajectory and strength.
 
     python3 scripts/landgrebe_vortex_theory.py
 """
@@ -45,7 +50,7 @@ from rotorlab.aero.inflow import UniformInflow
 from rotorlab.analyses.freewake import free_wake_trim, low_speed_wake
 from rotorlab.analyses.trim import TrimSettings, flight_condition, solidity, trim
 from rotorlab.analyses.validation import landgrebe_tip_vortex
-from rotorlab.analyses.vortex_rings import ring_stack_descent
+from rotorlab.analyses.vortex_rings import helix_speed, ring_stack_descent
 from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import WindTunnelTrim
 
@@ -70,17 +75,27 @@ def free_wake_core(settings: FreeWakeSettings, chord: float, omega: float):
     return lambda age: float(core_radii(settings, chord, omega, np.array([age]))[0])
 
 
+def helix_speeds(traj, ages, nb, gamma, core, top):
+    """:func:`helix_speed` at each of ``ages``; ``core`` a radius (m) or ``age -> r_c``."""
+    return np.array([helix_speed(traj, a, nb, gamma, core(a) if callable(core) else core, top)
+                     for a in ages])  # fmt: skip
+
+
 def main() -> None:
-    """Print the two tables."""
+    """Print the three tables."""
     rotor = load_rotor("bo105-baseline")
     wake, coupling = low_speed_wake()
     st = FreeWakeSettings()
-    print("Landgrebe's trajectory in the ring model (speeds m/s, negative down):\n")
-    print("| thrust, kN | C_T/sigma | Gamma/Gamma_ideal: linear trim's peak, coupled trim's tip vortex "
-          "| early: rings (0.02 c core), mean 10-80 deg | early: Landgrebe k_1 Omega R "
-          "| Gamma/Gamma_ideal for k_1 | later: rings at 180, 360, 720 deg | later: Landgrebe k_2 Omega R "
+    top = 2 * np.pi * TURNS
+    print("Landgrebe's trajectory, four helices of the coupled trim's tip-vortex strength "
+          "(speeds m/s, negative down):\n")  # fmt: skip
+    print("| thrust, kN | C_T/sigma | Gamma/Gamma_ideal: linear trim's peak, coupled trim's "
+          "tip vortex | early: mean 10-80 deg, free wake's core (0.02 c core) "
+          "| early: Landgrebe k_1 Omega R | Gamma/Gamma_ideal for k_1 (0.02 c core) "
+          "| later: at 180, 360, 720 deg | later: Landgrebe k_2 Omega R "
           "| Gamma/Gamma_ideal for k_2 at 180, 360, 720 deg |")  # fmt: skip
     print("|---|---|---|---|---|---|---|---|---|")
+    checks = {}
     for thrust in (12500.0, 25000.0, 37500.0):
         target = WindTunnelTrim(thrust=thrust, roll_moment=10.0, pitch_moment=10.0)
         lin = trim(rotor, flight_condition(0.0, 0.0), target, inflow=UniformInflow())
@@ -95,27 +110,43 @@ def main() -> None:
         ct = thrust / (m.rho * math.pi * R**2 * m.tip_speed**2)
         sigma = solidity(m)
         _, _, k1, k2 = landgrebe_tip_vortex(ct, sigma, nb, TWIST, 0.0)
-
         traj = landgrebe_trajectory(ct, sigma, nb, R)
         chord = float(np.interp(0.75 * R, m.beam.r, m.chord))
         core = free_wake_core(st, chord, om)
-        top = 2 * np.pi * TURNS
-        early, _, _ = ring_stack_descent(traj, EARLY, nb, g_tip, core, top)
-        thin, _, _ = ring_stack_descent(traj, EARLY, nb, g_tip, 0.02 * chord, top)
-        late, _, _ = ring_stack_descent(traj, LATE, nb, g_tip, core, top)
+        early = helix_speeds(traj, EARLY, nb, g_tip, core, top)
+        thin = helix_speeds(traj, EARLY, nb, g_tip, 0.02 * chord, top)
+        late = helix_speeds(traj, LATE, nb, g_tip, core, top)
+        if thrust == 25000.0:
+            checks = {"traj": traj, "gamma": g_tip, "core": core, "thin": 0.02 * chord,
+                      "early": thin, "late": late}  # fmt: skip
         v1, v2 = k1 * m.tip_speed, k2 * m.tip_speed
-        # The speeds are linear in Gamma: the strength at which the rings move as measured
-        # (none where they rise).
+        # The speeds are linear in Gamma: the strength at which the vortices would move as
+        # measured (none where they rise).
         need1 = g_tip * v1 / np.mean(thin) / g_ideal
-        need1 = f"{need1:.1f}" if need1 > 0 else "none (the rings rise)"
+        need1 = f"{need1:.1f}" if need1 > 0 else "none (they rise)"
         need2 = g_tip * v2 / late / g_ideal
         print(f"| {thrust / 1000:g} | {ct / sigma:.3f} | {peak / g_ideal:.2f}, {g_tip / g_ideal:.2f} "
               f"| {np.mean(early):+.2f} ({np.mean(thin):+.2f}) | {v1:+.2f} | {need1} "
               f"| {', '.join(f'{v:+.2f}' for v in late)} | {v2:+.2f} "
               f"| {', '.join(f'{g:.2f}' for g in need2)} |")  # fmt: skip
 
-    print("\nThe ring model on the free wake's own trajectory (25 kN linear trim, tip vortex "
-          "only, local induction; m/s):\n")  # fmt: skip
+    c = checks
+    print("\nThe ring model against the helices on Landgrebe's trajectory (25 kN, Gamma = "
+          f"{c['gamma']:.2f} m^2/s; early ages with the 0.02 c core, later ones with the "
+          "free wake's; m/s):\n")  # fmt: skip
+    ages = np.concatenate([EARLY, LATE])
+    print("| wake age, deg | " + " | ".join(f"{d:.0f}" for d in np.degrees(ages)) + " | mean 10-80 |")
+    print("|---|" + "---|" * (ages.size + 1))
+    r_early, _, _ = ring_stack_descent(c["traj"], EARLY, 4, c["gamma"], c["thin"], top)
+    r_late, _, _ = ring_stack_descent(c["traj"], LATE, 4, c["gamma"], c["core"], top)
+    rows = (("helices", np.concatenate([c["early"], c["late"]])),
+            ("rings", np.concatenate([r_early, r_late])))  # fmt: skip
+    for label, v in rows:
+        print(f"| {label} | " + " | ".join(f"{x:+.2f}" for x in v)
+              + f" | {np.mean(v[:EARLY.size]):+.2f} |")  # fmt: skip
+
+    print("\nThe free wake on its own trajectory against the helices and rings there (25 kN "
+          "linear trim, tip vortex only, local induction; m/s):\n")  # fmt: skip
     target = WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0)
     lin = trim(rotor, flight_condition(0.0, 0.0), target, inflow=UniformInflow())
     om = lin.model.omega
@@ -125,22 +156,24 @@ def main() -> None:
     P = np.concatenate([sol.geometry[0], sol.far[0]], axis=0)
     n = sol.psi.size
     d = 2 * np.pi / n
-    ages = np.arange(P.shape[0]) * d
+    wake_ages = np.arange(P.shape[0]) * d
     r, z = np.hypot(P[:, 0], P[:, 1]), P[:, 2]
 
     def own(age):
-        return np.interp(age, ages, r), np.interp(age, ages, z)
+        return np.interp(age, wake_ages, r), np.interp(age, wake_ages, z)
 
     g = float(np.mean(sol.gamma_tip))
+    core = free_wake_core(st, smp.chord, om)
     print(f"(converged: {sol.converged}, {len(sol.history)} sweeps, Gamma = {g:.2f} m^2/s)\n")
-    print("| wake age, deg | free wake dz/dt | ring model | free wake / rings |")
-    print("|---|---|---|---|")
+    print("| wake age, deg | free wake dz/dt | helices | rings | free wake / helices |")
+    print("|---|---|---|---|---|")
     for deg in (270, 360, 450, 540, 630):
         j = deg * n // 360
         vz = (z[j + 1] - z[j - 1]) / (2 * d) * om
-        v, _, _ = ring_stack_descent(own, [math.radians(deg)], 4, g,
-                                     free_wake_core(st, smp.chord, om), ages[-1])  # fmt: skip
-        print(f"| {deg} | {vz:+.2f} | {v[0]:+.2f} | {vz / v[0]:.3f} |")
+        a = math.radians(deg)
+        h = helix_speed(own, a, 4, g, core(a), wake_ages[-1])
+        v, _, _ = ring_stack_descent(own, [a], 4, g, core, wake_ages[-1])
+        print(f"| {deg} | {vz:+.2f} | {h:+.2f} | {v[0]:+.2f} | {vz / h:.3f} |")
 
 
 if __name__ == "__main__":

@@ -1,10 +1,11 @@
-"""The ring-vortex model (``rotorlab.analyses.vortex_rings``) against closed forms.
+"""The ring and helix models (``rotorlab.analyses.vortex_rings``) against closed forms.
 
 Sources: the Biot-Savart field of a circular ring on its axis and far away (a dipole of
 moment ``gamma pi a^2``; Batchelor, An Introduction to Fluid Dynamics, sec. 2.6 and 7.2),
 the semi-infinite and finite solenoid (a vortex cylinder: on its axis
 ``u = gamma_s / 2 [cos a_1 - cos a_2]``, in its end plane ``gamma_s / 2`` inside and 0
-outside, by superposing two halves of an infinite one), and Kelvin's ring speed.
+outside, by superposing two halves of an infinite one), and Kelvin's ring speed; then
+the relaxed free wake against the helices on its own trajectory.
 """
 
 from __future__ import annotations
@@ -14,11 +15,17 @@ import math
 import numpy as np
 import pytest
 
+from rotorlab.aero.freewake.wake import FreeWakeSettings, core_radii, sample_blade, solve_free_wake
+from rotorlab.aero.inflow import UniformInflow
+from rotorlab.analyses.trim import flight_condition, trim
 from rotorlab.analyses.vortex_rings import (
+    helix_speed,
     kelvin_ring_speed,
     ring_axial_velocity,
     ring_stack_descent,
 )
+from rotorlab.definition import load_rotor
+from rotorlab.definition.flight import WindTunnelTrim
 
 A, G = 2.0, 3.0  # ring radius (m), circulation (m^2/s)
 
@@ -76,3 +83,71 @@ def test_the_stack_descent_sums_the_other_rings_and_its_own_speed():
     assert own[0] == pytest.approx(kelvin_ring_speed(-G, A, 0.02))
     assert tot[0] == pytest.approx(others[0] + own[0])
     assert tot[0] < 0  # a hover tip vortex moves down
+
+
+def test_a_closed_flat_helix_moves_at_kelvins_speed():
+    # One blade, one turn at constant radius and height: a ring, whose own speed with the
+    # Moore-Saffman cut-off is Kelvin's for a uniform-vorticity core.
+    def flat(age):
+        age = np.asarray(age, float)
+        return np.full(age.shape, A), np.zeros(age.shape)
+
+    u = helix_speed(flat, np.pi, 1, G, 0.01, 2 * np.pi)
+    assert u == pytest.approx(kelvin_ring_speed(-G, A, 0.01), rel=1e-3)
+
+
+def test_helices_and_rings_agree_where_a_ring_stands_for_a_helix():
+    # Far below the rotor each blade passage's ring carries the helices' vorticity: on a
+    # rigid cylinder of 4 helices the two give the same speed 10 turns down (within
+    # 0.3 %), but not near the top, where a ring of age 0 stands for a helix that starts
+    # there (2 % apart at 17 deg of age).
+    def cylinder(age):
+        age = np.asarray(age, float)
+        return np.full(age.shape, A), -0.1 * age
+
+    top = 2 * np.pi * 30
+    deep = 2 * np.pi * 10
+    h = helix_speed(cylinder, deep, 4, G, 0.02, top)
+    r, _, _ = ring_stack_descent(cylinder, [deep], 4, G, 0.02, top)
+    assert h == pytest.approx(r[0], rel=3e-3)
+    assert h < 0
+    h0 = helix_speed(cylinder, 0.3, 4, G, 0.02, top)
+    r0, _, _ = ring_stack_descent(cylinder, [0.3], 4, G, 0.02, top)
+    assert abs(h0 - r0[0]) > 0.01 * abs(r0[0])
+
+
+def test_the_relaxed_free_wake_moves_as_its_own_helices_say():
+    """The hover free wake's tip vortex descends as the helices on its own trajectory.
+
+    A fixed point of the relaxation is a wake that moves with the velocity its own
+    vorticity induces.  Checked with a second integrator: the relaxed tip-vortex-only wake
+    (25 kN, 10 deg steps, with the local induction) against :func:`helix_speed` on its
+    trajectory and strength (0.5 deg segments, Moore-Saffman cut-off), 270-630 deg of
+    age, where the blades' bound vortices (which the helices leave out) are far: within
+    3 % (0.998-0.975; 0.99-1.02 at 5 deg steps).  Without the local induction the free
+    wake is 4-6 % slow.
+    """
+    lin = trim(load_rotor("bo105-baseline"), flight_condition(0.0, 0.0),
+               WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0),
+               inflow=UniformInflow())  # fmt: skip
+    om = lin.model.omega
+    st = FreeWakeSettings(free_turns=4.0, near_wake=None, relaxation=0.3, local_induction=True)
+    smp = sample_blade(lin, st.azimuths(4), st)
+    sol = solve_free_wake(smp, st)
+    assert sol.converged
+    P = np.concatenate([sol.geometry[0], sol.far[0]], axis=0)
+    n = sol.psi.size
+    d = 2 * np.pi / n
+    ages = np.arange(P.shape[0]) * d
+    r, z = np.hypot(P[:, 0], P[:, 1]), P[:, 2]
+
+    def own(age):
+        return np.interp(age, ages, r), np.interp(age, ages, z)
+
+    g = float(np.mean(sol.gamma_tip))
+    for deg in (270, 360, 450, 630):
+        j = deg * n // 360
+        vz = (z[j + 1] - z[j - 1]) / (2 * d) * om
+        a = math.radians(deg)
+        rc = float(core_radii(st, smp.chord, om, np.array([a]))[0])
+        assert vz == pytest.approx(helix_speed(own, a, 4, g, rc, ages[-1]), rel=0.03), deg

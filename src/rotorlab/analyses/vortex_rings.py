@@ -24,6 +24,11 @@ import math
 import numpy as np
 from scipy.special import ellipe, ellipk
 
+from ..aero.freewake.biot_savart import induced_velocity
+
+#: Moore & Saffman's cut-off ``delta / r_c = exp(1/4) / 2`` of a uniform-vorticity core.
+_CUTOFF = math.exp(0.25) / 2
+
 
 def ring_axial_velocity(a, z0, r, z, gamma):
     """Axial velocity ``u_z`` (m/s) at ``(r, z)`` of a circular vortex ring.
@@ -82,3 +87,45 @@ def ring_stack_descent(trajectory, ages, n_blades: int, gamma: float, core_radiu
         own[i] = kelvin_ring_speed(-gamma, float(r0[0]), float(rc))
         total[i] = others[i] + own[i]
     return total, others, own
+
+
+def helix_speed(traj, age: float, nb: int, gamma: float, core_radius: float, top: float) -> float:
+    """Axial speed (m/s, negative down) of a hover tip vortex at ``age`` among ``nb`` helices.
+
+    The helical counterpart of :func:`ring_stack_descent`, for where a ring stands badly
+    for a helix (near the rotor, where the helices start).  Blade ``b``'s vortex of age
+    ``zeta`` (rad, ``0 .. top``) lies at azimuth ``2 pi b / nb - zeta`` on
+    ``traj(zeta) -> (r, z)`` (m), strength ``gamma`` (m^2/s) pushing the flow down.  The
+    Biot-Savart integral in straight segments of 0.5 deg, refined to 0.002 deg within
+    5 deg of the point on its own helix, with a singular kernel and the own filament cut
+    off within ``delta = 0.642 r_c`` of the point: Moore & Saffman's cut-off, which gives
+    a thin ring Kelvin's speed for a uniform-vorticity core of radius ``r_c`` (Saffman,
+    sec. 11.2; ``ln(4 a / delta) = ln(8 a / r_c) - 1/4``).  Uses the free wake's
+    segment kernel as a plain integrator.
+    """
+    coarse = np.append(np.arange(0.0, top, math.radians(0.5)), top)
+    near = math.radians(5.0)
+
+    def points(b, zeta):
+        r, z = traj(zeta)
+        ang = 2 * np.pi * b / nb - zeta
+        return np.stack([r * np.cos(ang), r * np.sin(ang), z], axis=1)
+
+    r0, _ = traj(np.array([age]))
+    p = points(0, np.array([age]))
+    w = 0.0
+    for b in range(nb):
+        zeta = coarse
+        if b == 0:
+            fine = np.linspace(max(age - near, 0.0), age + near, 5001)
+            zeta = np.unique(np.concatenate([coarse[np.abs(coarse - age) > near], fine]))
+        h = points(b, zeta)
+        a, e = h[:-1], h[1:]
+        if b == 0:
+            keep = np.abs(r0[0] * (0.5 * (zeta[:-1] + zeta[1:]) - age)) > _CUTOFF * core_radius
+            a, e = a[keep], e[keep]
+        v = induced_velocity(p, a, e, np.full(len(a), gamma), np.full(len(a), 1e-6))
+        w += float(v[0, 2])
+    # Segments run from the blade into the wake (age increasing, azimuth decreasing):
+    # with gamma > 0 that sense pushes the flow down through the disk.
+    return w
