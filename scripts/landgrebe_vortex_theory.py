@@ -1,35 +1,31 @@
 """Whether Landgrebe's measured hover wake moves as its own tip vortices make it move.
 
-For docs/freewake.md.
+For docs/freewake.md.  A check of the free wake's disagreement with Landgrebe's
+generalized wake (J. AHS 17(4), 1972; ``rotorlab.analyses.validation.landgrebe_tip_vortex``)
+that leaves the free wake out: four helical tip vortices are put on Landgrebe's
+trajectory for bo105-baseline in hover (4 blades, twist -8 deg) at 12.5, 25 and 37.5 kN,
+40 turns long, and the Biot-Savart law gives the axial speed of the reference vortex
+there (``rotorlab.analyses.vortex_rings.helix_speed``: fine straight segments, its own
+filament cut off within Moore & Saffman's ``0.642 r_c``, which gives a thin ring Kelvin's
+speed): before the first blade passage (ages 10-80 deg, mean) against his
+``k_1 Omega R``, and after it (180, 360, 720 deg) against his ``k_2 Omega R``.  All speeds
+are linear in ``Gamma``; the table gives them for the tip-vortex strength the model's
+coupled trim sheds (``low_speed_wake()``, as ``Gamma / Gamma_ideal`` with
+``Gamma_ideal = 2 T / (N_b rho Omega R^2)``, the uniform circulation of an ideal rotor),
+and the strength at which the vortices would move as Landgrebe measured.  The blade's
+bound-circulation peak of the linear (uniform-inflow) trim is given beside: the strength
+a blade sheds without the wake's local upwash.  The cores are the free wake's (0.1 chord
+at release, Squire growth with delta 5000), and the early speed also with a 0.02-chord
+core (a faster self-induced speed).  Only the tip vortices: the inboard sheet and the
+bound vortices are left out (on the same trajectory in the free wake they add -0.6 to
+-0.9 m/s and -1.5 to +1.7 m/s at the young vortex, ``scripts/freewake_hover_budget.py``).
 
-An independent check of the free wake's disagreement with Landgrebe's generalized wake
-(J. AHS 17(4), 1972; ``rotorlab.analyses.validation.landgrebe_tip_vortex``): the
-axisymmetric ring model of ``rotorlab.analyses.vortex_rings`` (exact ring fields by
-elliptic integrals and Kelvin's self-induced speed; no code shared with the free wake)
-puts one ring of ``-Gamma`` per blade passage on Landgrebe's tip-vortex trajectory for
-bo105-baseline in hover (4 blades, twist -8 deg) at 12.5, 25 and 37.5 kN, 40 turns long,
-and gives the axial speed of the vortex there: before the first blade passage (ages
-10-80 deg, mean) against his ``k_1 Omega R``, and after it (180, 360, 720 deg) against
-his ``k_2 Omega R``.  All speeds are linear in ``Gamma``; the tables give them for the
-tip-vortex strength the model's coupled trim sheds (``low_speed_wake()``, as
-``Gamma / Gamma_ideal`` with ``Gamma_ideal = 2 T / (N_b rho Omega R^2)``, the uniform
-circulation of an ideal rotor), and the strength at which the rings would move as
-Landgrebe measured.  The blade's bound-circulation peak of the linear (uniform-inflow)
-trim is given beside as the strength a blade without the wake's local upwash sheds.  The
-ring cores are the free wake's (0.1 chord at release, Squire growth with delta 5000), and
-the early speed also with a 0.02-chord core (a faster Kelvin speed, the thinnest measured
-young cores).  Only the tip vortices: the bound vortices average to radial lines (no
-axial velocity) and the inboard sheet is left out (in the free wake it adds -0.6 to -0.9
-m/s at the young vortex, ``scripts/freewake_hover_budget.py``).
-
-Two more tables check the ring model.  Against helices: the 25 kN case's four helical tip
-vortices on Landgrebe's trajectory, 40 turns in straight segments of 0.5 deg (0.002 deg
-within 5 deg of the point), the vortex's own filament cut off within Moore & Saffman's
-``delta = 0.642 r_c`` of the point (the cut-off length that gives Kelvin's speed for a
-uniform-vorticity core; Saffman, Vortex Dynamics, sec. 11.2), at the early ages.  Against
-the free wake itself: the tip-vortex-only hover wake (no inboard sheet, local induction
-on) of the 25 kN linear trim, relaxed at fixed circulation, and the ring model on that
-wake's own trajectory and strength.
+Two more tables check the method.  The ring model of the same module (one ring per blade
+passage, exact ring fields by elliptic integrals, Kelvin's speed: no code shared with the
+free wake) against the helices on Landgrebe's trajectory at 25 kN; and the free wake
+itself, the tip-vortex-only hover wake (no inboard sheet, local induction on) of the
+25 kN linear trim relaxed at fixed circulation, against the helices and rings on its own
+trajectory and strength.
 
     python3 scripts/landgrebe_vortex_theory.py
 """
