@@ -32,6 +32,7 @@ trajectory and strength.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -142,13 +143,33 @@ def main() -> None:
               + f" | {np.mean(v[:EARLY.size]):+.2f} |")  # fmt: skip
 
     print("\nThe free wake on its own trajectory against the helices and rings there (25 kN "
-          "linear trim, tip vortex only, local induction; m/s):\n")  # fmt: skip
+          "linear trim, tip vortex only, relaxed at fixed circulation; m/s; the last two "
+          "columns each on its own wake):\n")  # fmt: skip
     target = WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0)
     lin = trim(rotor, flight_condition(0.0, 0.0), target, inflow=UniformInflow())
+    base = FreeWakeSettings(free_turns=4.0, near_wake=None, relaxation=0.3, local_induction=True)
+    variants = {"10 deg": base,
+                "5 deg": dataclasses.replace(base, azimuth_step_deg=5.0),
+                "no local": dataclasses.replace(base, local_induction=False)}  # fmt: skip
+    rows = {deg: [] for deg in (270, 360, 450, 540, 630)}
+    for key, st in variants.items():
+        for deg, row in zip(rows, own_wake_speeds(lin, st, list(rows)), strict=True):
+            rows[deg].append(row if key == "10 deg" else row[:1] + row[1:2])
+    print("| wake age, deg | free wake dz/dt | helices | rings | free wake / helices "
+          "| the same, 5 deg steps | the same, no local induction |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|")
+    for deg, ((vz, h, rg), (v5, h5), (vn, hn)) in rows.items():
+        print(f"| {deg} | {vz:+.2f} | {h:+.2f} | {rg:+.2f} | {vz / h:.3f} | {v5 / h5:.3f} "
+              f"| {vn / hn:.3f} |")
+
+
+def own_wake_speeds(lin, st: FreeWakeSettings, degs):
+    """``(free wake dz/dt, helices, rings)`` (m/s) at ages ``degs`` of the relaxed wake."""
     om = lin.model.omega
-    st = FreeWakeSettings(free_turns=4.0, near_wake=None, relaxation=0.3, local_induction=True)
     smp = sample_blade(lin, st.azimuths(4), st)
     sol = solve_free_wake(smp, st)
+    if not sol.converged:
+        raise RuntimeError(f"the tip-vortex-only wake did not converge: {sol.history[-3:]}")
     P = np.concatenate([sol.geometry[0], sol.far[0]], axis=0)
     n = sol.psi.size
     d = 2 * np.pi / n
@@ -160,16 +181,15 @@ def main() -> None:
 
     g = float(np.mean(sol.gamma_tip))
     core = free_wake_core(st, smp.chord, om)
-    print(f"(converged: {sol.converged}, {len(sol.history)} sweeps, Gamma = {g:.2f} m^2/s)\n")
-    print("| wake age, deg | free wake dz/dt | helices | rings | free wake / helices |")
-    print("|---|---|---|---|---|")
-    for deg in (270, 360, 450, 540, 630):
+    out = []
+    for deg in degs:
         j = deg * n // 360
         vz = (z[j + 1] - z[j - 1]) / (2 * d) * om
         a = math.radians(deg)
         h = helix_speed(own, a, 4, g, core(a), wake_ages[-1])
         v, _, _ = ring_stack_descent(own, [a], 4, g, core, wake_ages[-1])
-        print(f"| {deg} | {vz:+.2f} | {h:+.2f} | {v[0]:+.2f} | {vz / h:.3f} |")
+        out.append((vz, h, float(v[0])))
+    return out
 
 
 if __name__ == "__main__":
