@@ -16,11 +16,17 @@ and the strength at which the vortices would move as Landgrebe measured.  The bl
 bound-circulation peak of the linear (uniform-inflow) trim is given beside: the strength
 a blade sheds without the wake's local upwash.  The cores are the free wake's (0.1 chord
 at release, Squire growth with delta 5000), and the early speed also with a 0.02-chord
-core (a faster self-induced speed).  Only the tip vortices: the inboard sheet and the
-bound vortices are left out (on the same trajectory in the free wake they add -0.6 to
--0.9 m/s and -1.5 to +1.7 m/s at the young vortex, ``scripts/freewake_hover_budget.py``).
+core (a faster self-induced speed).
 
-Two more tables check the method.  The ring model of the same module (one ring per blade
+Then the inboard sheet beside the tip vortex, for each loading (the linear trim's and the
+coupled trim's) its own tip-vortex strength and sheet (:func:`sheet`: the free wake's
+trailed lines, their strengths from the azimuthal mean of the panel loading, leaving at
+the tip's height, converging on the root or contracting with the tip vortex), and the
+loadings' peaks and the lines trailed near them.  Then the free wake itself on the
+trajectory (:func:`free_wake_on`: one unrelaxed sweep of its velocities there, and the
+wake relaxed from there).
+
+Two more tables check the methods.  The ring model of the same module (one ring per blade
 passage, exact ring fields by elliptic integrals, Kelvin's speed: no code shared with the
 free wake) against the helices on Landgrebe's trajectory at 25 kN; and the free wake
 itself, the tip-vortex-only hover wake (no inboard sheet, local induction on) of the
@@ -47,7 +53,7 @@ from rotorlab.aero.inflow import UniformInflow
 from rotorlab.analyses.freewake import free_wake_trim, low_speed_wake
 from rotorlab.analyses.trim import TrimSettings, flight_condition, solidity, trim
 from rotorlab.analyses.validation import landgrebe_tip_vortex
-from rotorlab.analyses.vortex_rings import helix_speed, ring_stack_descent
+from rotorlab.analyses.vortex_rings import helix_speed, ring_stack_descent, trailer_speed
 from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import WindTunnelTrim
 
@@ -72,6 +78,82 @@ def free_wake_core(settings: FreeWakeSettings, chord: float, omega: float):
     return lambda age: float(core_radii(settings, chord, omega, np.array([age]))[0])
 
 
+def sheet(sample, kind: str, tip_traj, sheet_age: float, speed_factor: float = 1.0):
+    """Return the inboard sheet's trailed lines ``(trajectories, strengths)`` of a blade sample.
+
+    Strengths as the free wake's (``rotorlab.aero.freewake.wake``): ``Gamma_{e-1} -
+    Gamma_e`` at the panel edges inboard of the circulation peak (the azimuthal mean of
+    the sample's panels, a hover blade), descending rigidly at ``speed_factor`` times the
+    blade's mean induced inflow.  ``kind``: ``"root"``, converging linearly on the root
+    cutout over ``sheet_age`` (rad) and on as the root vortex (the free wake's closed
+    sheet); ``"contracting"``, each line at its release radius times the tip vortex's
+    contraction ``r_tip(zeta) / R``.
+    """
+    gp = sample.gamma_panels.mean(axis=0)
+    R = sample.radius
+    centres = 0.5 * (sample.edges_r[1:] + sample.edges_r[:-1])
+    out = np.flatnonzero(centres >= 0.5 * R)
+    peak = int(out[np.argmax(np.abs(gp[out]))])
+    g_ext = np.concatenate([[0.0], gp])
+    strengths = (g_ext[:-1] - g_ext[1:])[: peak + 1]
+    radii = sample.edges_r[: peak + 1]
+    v = speed_factor * sample.mean_inflow * sample.omega * R
+    root = sample.edges_r[0]
+
+    def line(r0):
+        def traj(zeta):
+            zeta = np.asarray(zeta, float)
+            if kind == "root":
+                f = np.clip(zeta / sheet_age, 0.0, 1.0)
+                r = (1 - f) * r0 + f * root
+            else:
+                r = r0 * tip_traj(zeta)[0] / R
+            return r, -v * zeta / sample.omega
+
+        return traj
+
+    return [line(r0) for r0 in radii], strengths
+
+
+def free_wake_on(traj, fw):
+    """Put the coupled trim's free wake on the trajectory ``traj`` (hover): what it does there.
+
+    One unrelaxed sweep (``relaxation = 1``) of the wake's own velocities on ``traj``
+    (every blade's tip vortex and far wake placed on it, the sheet and bound vortices the
+    trim's) integrates the markers from the release: returns the mean descent speed
+    (m/s) to the first blade passage and from there to 720 deg, and the largest distance
+    (R) between the wake relaxed from ``traj`` and the trim's own converged wake.
+    """
+    sol, st = fw.wake, fw.wake.settings
+    smp = sample_blade(fw.trim, st.azimuths(sol.n_blades), st)
+    R, om, n = smp.radius, smp.omega, sol.psi.size
+    J1, F = sol.geometry.shape[1], sol.far.shape[1]
+    zeta = np.arange(J1 + F) * 2 * np.pi / n
+    r, z = traj(zeta)
+    ang = sol.psi[:, None] - zeta[None, :]
+    full = np.stack(np.broadcast_arrays(r * np.cos(ang), r * np.sin(ang),
+                                        smp.release[:, 2:3] + z[None, :]), axis=-1)  # fmt: skip
+    start = dataclasses.replace(sol, geometry=full[:, :J1].copy(), far=full[:, J1:].copy(),
+                                history=[1.0])  # fmt: skip
+    one = solve_free_wake(smp, dataclasses.replace(st, max_iter=1, relaxation=1.0, tol=1e-12),
+                          initial=start)  # fmt: skip
+    first, last = n // sol.n_blades, 2 * n
+    h = one.geometry[0, :, 2] - one.geometry[0, 0, 2]
+    early = h[first] / (zeta[first] / om)
+    later = (h[last] - h[first]) / ((zeta[last] - zeta[first]) / om)
+    back = solve_free_wake(smp, dataclasses.replace(st, max_iter=400), initial=start)
+    if not back.converged:
+        raise RuntimeError("the wake relaxed from the trajectory did not converge")
+    moved = float(np.sqrt(np.sum((back.geometry - sol.geometry) ** 2, axis=-1)).max()) / R
+    return early, later, moved, back.iterations
+
+
+def _xy(traj, age: float):
+    """Return the reference tip vortex's point ``(x, y, z)`` (m) at ``age`` (its blade at 0)."""
+    r, z = traj(np.array([age]))
+    return r[0] * math.cos(-age), r[0] * math.sin(-age), z[0]
+
+
 def helix_speeds(traj, ages, nb, gamma, core, top):
     """:func:`helix_speed` at each of ``ages``; ``core`` a radius (m) or ``age -> r_c``."""
     return np.array([helix_speed(traj, a, nb, gamma, core(a) if callable(core) else core, top)
@@ -79,7 +161,7 @@ def helix_speeds(traj, ages, nb, gamma, core, top):
 
 
 def main() -> None:
-    """Print the three tables."""
+    """Print the tables."""
     rotor = load_rotor("bo105-baseline")
     wake, coupling = low_speed_wake()
     st = FreeWakeSettings()
@@ -93,6 +175,7 @@ def main() -> None:
           "| Gamma/Gamma_ideal for k_2 at 180, 360, 720 deg |")  # fmt: skip
     print("|---|---|---|---|---|---|---|---|---|")
     checks = {}
+    sheets, own, spikes = [], [], []
     for thrust in (12500.0, 25000.0, 37500.0):
         target = WindTunnelTrim(thrust=thrust, roll_moment=10.0, pitch_moment=10.0)
         lin = trim(rotor, flight_condition(0.0, 0.0), target, inflow=UniformInflow())
@@ -122,10 +205,68 @@ def main() -> None:
         need1 = g_tip * v1 / np.mean(thin) / g_ideal
         need1 = f"{need1:.1f}" if need1 > 0 else "none (they rise)"
         need2 = g_tip * v2 / late / g_ideal
+        fe, fl, moved, sweeps = free_wake_on(traj, fw)
+        own.append(f"| {thrust / 1000:g} | {fe:+.2f} ({v1:+.2f}) | {fl:+.2f} ({v2:+.2f}) "
+                   f"| {moved:.4f} ({sweeps} sweeps) |")  # fmt: skip
+        # The tip vortex with the inboard sheet, for each loading its own strength.
+        sheet_age = math.radians(wake.near_wake.age_deg)
+        samples = (("linear trim", sample_blade(lin, wake.azimuths(nb), wake)),
+                   ("coupled trim", sample_blade(fw.trim, wake.azimuths(nb), wake)))  # fmt: skip
+        for label, smp in samples:
+            gp = smp.gamma_panels.mean(axis=0)
+            e = int(np.argmax(gp))
+            lines, gs = sheet(smp, "root", traj, 1.0)
+            near = smp.edges_r[: e + 1] >= smp.edges_r[e + 1] - 0.1 * R
+            spikes.append(f"| {thrust / 1000:g} | {label} | {smp.edges_r[e] / R:.3f}-"
+                          f"{smp.edges_r[e + 1] / R:.3f} | {gp[e] / g_ideal:.2f} "
+                          f"| {np.sum(gs[near]):+.2f} | {np.sum(gs):+.2f} |")  # fmt: skip
+            g = peak if label == "linear trim" else g_tip
+            tip_e, tip_l = np.mean(thin) * g / g_tip, late * g / g_tip
+            for kind, factor, name in (("root", 1.0, "the free wake's: on the root over "
+                                        f"{wake.near_wake.age_deg:.0f} deg, at the mean inflow"),
+                                       ("contracting", 1.0, "contracting, at the mean inflow"),
+                                       ("contracting", 0.5, "contracting, at half of it")):  # fmt: skip
+                lines, gs = sheet(smp, kind, traj, sheet_age, factor)
+                ws = [trailer_speed(np.array([*_xy(traj, a)]), lines, gs, nb, 0.25 * chord, top)
+                      for a in EARLY]  # fmt: skip
+                wl = np.array([trailer_speed(np.array([*_xy(traj, a)]), lines, gs, nb,
+                                             0.25 * chord, top) for a in LATE])  # fmt: skip
+                tot = tip_l + wl
+                sheets.append(
+                    f"| {thrust / 1000:g} | {label}: {g / g_ideal:.2f} | {name} "
+                    f"| {tip_e:+.2f}, {np.mean(ws):+.2f}, {tip_e + np.mean(ws):+.2f} ({v1:+.2f}) "
+                    f"| {', '.join(f'{x:+.2f}' for x in tot)} ({v2:+.2f}) |"
+                )
         print(f"| {thrust / 1000:g} | {ct / sigma:.3f} | {peak / g_ideal:.2f}, {g_tip / g_ideal:.2f} "
               f"| {np.mean(early):+.2f} ({np.mean(thin):+.2f}) | {v1:+.2f} | {need1} "
               f"| {', '.join(f'{v:+.2f}' for v in late)} | {v2:+.2f} "
               f"| {', '.join(f'{g:.2f}' for g in need2)} |")  # fmt: skip
+
+    print("\nThe tip vortex and the inboard sheet on Landgrebe's trajectory, each loading's "
+          "own tip-vortex strength and sheet (m/s; the sheet's lines with the free wake's "
+          "0.25 c core; the tip vortex's early speed with the 0.02 c core):\n")  # fmt: skip
+    print("| thrust, kN | loading: Gamma/Gamma_ideal | sheet | early: tip vortex, sheet, "
+          "total (Landgrebe) | later: total at 180, 360, 720 deg (Landgrebe) |")  # fmt: skip
+    print("|---|---|---|---|---|")
+    for row in sheets:
+        print(row)
+
+    print("\nThe loadings' peaks (azimuthal mean of the panels) and the sheet's lines "
+          "trailed within 0.1 R inboard of the peak panel's outer edge (m^2/s):\n")  # fmt: skip
+    print("| thrust, kN | loading | peak panel, r/R | Gamma_peak/Gamma_ideal "
+          "| lines within 0.1 R | all lines |")  # fmt: skip
+    print("|---|---|---|---|---|---|")
+    for row in spikes:
+        print(row)
+
+    print("\nThe coupled trim's free wake on Landgrebe's trajectory: the mean descent speed "
+          "one unrelaxed sweep of its own velocities there gives (m/s), and the largest "
+          "distance of the wake relaxed from there to the trim's converged wake (R):\n")  # fmt: skip
+    print("| thrust, kN | to the first passage (Landgrebe) | first passage to 720 deg "
+          "(Landgrebe) | relaxed from Landgrebe's: distance to the trim's wake |")  # fmt: skip
+    print("|---|---|---|---|")
+    for row in own:
+        print(row)
 
     c = checks
     print("\nThe ring model against the helices on Landgrebe's trajectory (25 kN, Gamma = "

@@ -23,6 +23,7 @@ from rotorlab.analyses.vortex_rings import (
     kelvin_ring_speed,
     ring_axial_velocity,
     ring_stack_descent,
+    trailer_speed,
 )
 from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import WindTunnelTrim
@@ -151,3 +152,28 @@ def test_the_relaxed_free_wake_moves_as_its_own_helices_say():
         a = math.radians(deg)
         rc = float(core_radii(st, smp.chord, om, np.array([a]))[0])
         assert vz == pytest.approx(helix_speed(own, a, 4, g, rc, ages[-1]), rel=0.03), deg
+
+
+def test_a_sheet_of_zero_net_strength_cancels_its_tip_vortex_inside():
+    # Trailers of -G/2 at 0.5 a and 0.7 a under a tip vortex of G at a, on one pitch: three
+    # coaxial vortex cylinders whose strengths sum to zero.  Inside all three, mid-length,
+    # each gives its own gamma_s times an end factor (cos of the half-angle to the ends:
+    # 0.953, 0.976, 0.988 for a 12.6 m stack), so the sum is 3 % of the tip vortex's alone.
+    def at(radius):
+        return lambda age: (np.full(np.shape(age), radius), -0.1 * np.asarray(age))
+
+    top = 2 * np.pi * 20
+    mid = np.array([0.0, 0.0, -0.1 * top / 2])
+    tip = trailer_speed(mid, [at(A)], [G], 4, 0.02, top)
+    both = trailer_speed(mid, [at(A), at(0.5 * A), at(0.7 * A)], [G, -G / 2, -G / 2], 4, 0.02, top)
+    ends = [(top * 0.05) / math.hypot(top * 0.05, a) for a in (A, 0.5 * A, 0.7 * A)]
+    assert both / tip == pytest.approx((ends[0] - 0.5 * ends[1] - 0.5 * ends[2]) / ends[0], abs=2e-3)
+
+
+def test_a_trailed_ring_gives_the_ring_centre_velocity():
+    # One blade, one flat turn: at its centre -G / (2 a) (the helices' sense pushes down).
+    def flat(age):
+        return np.full(np.shape(age), A), np.zeros(np.shape(age))
+
+    u = trailer_speed([0.0, 0.0, 0.0], [flat], [G], 1, 0.02, 2 * np.pi)
+    assert u == pytest.approx(-G / (2 * A), rel=1e-4)

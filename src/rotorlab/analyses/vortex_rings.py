@@ -129,3 +129,27 @@ def helix_speed(traj, age: float, nb: int, gamma: float, core_radius: float, top
     # Segments run from the blade into the wake (age increasing, azimuth decreasing):
     # with gamma > 0 that sense pushes the flow down through the disk.
     return w
+
+
+def trailer_speed(point, trailers, strengths, nb: int, core_radius: float, top: float) -> float:
+    """Axial speed (m/s) induced at ``point`` (m, (3,)) by ``nb`` blades' trailed lines.
+
+    ``trailers[e](zeta) -> (r, z)`` (m) is the line trailed from panel edge ``e`` of every
+    blade, at azimuth ``2 pi b / nb - zeta`` like :func:`helix_speed`'s helices, strength
+    ``strengths[e]`` (m^2/s, the change of bound circulation across the edge,
+    ``Gamma_{e-1} - Gamma_e``, in the helices' sense: a tip vortex of ``Gamma`` is the line
+    of ``-sum`` of the inboard ones); straight segments of 0.5 deg to ``top``, a
+    Vatistas core of ``core_radius``.
+    """
+    zeta = np.append(np.arange(0.0, top, math.radians(0.5)), top)
+    p = np.asarray(point, float)[None, :]
+    w = 0.0
+    for traj, g in zip(trailers, strengths, strict=True):
+        r, z = traj(zeta)
+        for b in range(nb):
+            ang = 2 * np.pi * b / nb - zeta
+            h = np.stack([r * np.cos(ang), r * np.sin(ang), z], axis=1)
+            v = induced_velocity(p, h[:-1], h[1:], np.full(zeta.size - 1, float(g)),
+                                 np.full(zeta.size - 1, core_radius))  # fmt: skip
+            w += float(v[0, 2])
+    return w
