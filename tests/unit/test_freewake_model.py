@@ -6,6 +6,8 @@ shift, the limit-cycle average of a wake relaxation and the command line.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -152,6 +154,33 @@ def test_circulatory_kutta_joukowski_circulation_is_bounded_by_the_speed():
         excess[lift] = float(np.max(np.abs(smp.gamma_panels) - 0.5 * smp.chord * 2.0 * u))
     assert excess["circulatory"] < 0.0
     assert excess["total"] > 1.0
+
+
+def test_a_tip_loaded_against_the_rotor_rolls_up_into_the_net_circulation(forward_trim):
+    """The tip vortex carries the peak of the lifting sign, continuously in the loading.
+
+    At one release azimuth the tip panel is loaded against the rotor, just below and just
+    above the inboard peak's magnitude.  Kelvin: the vorticity trailed outboard of the
+    peak nets the peak's circulation either way, so the tip vortex is that peak both
+    times and the wake's inflow moves by little (the largest ``|Gamma|`` took the negative
+    tip's circulation, jumping from +Gamma_peak to -Gamma_peak: 1e-2 in the inflow of
+    HART II's MN, whose coupled trim then cycled).  A rotor of the opposite sign gets the
+    mirror image.
+    """
+    st = FreeWakeSettings(max_iter=1)
+    smp = sample_blade(forward_trim, st.azimuths(4), st)
+    i = 9
+    centres = 0.5 * (smp.edges_r[1:] + smp.edges_r[:-1])
+    top = float(np.max(smp.gamma_panels[i, centres >= 0.5 * smp.radius]))
+    sols = []
+    for f in (0.99, 1.01):
+        g = smp.gamma_panels.copy()
+        g[i, -1] = -f * top
+        sols.append(solve_free_wake(dataclasses.replace(smp, gamma_panels=g), st))
+    assert [s.gamma_tip[i] for s in sols] == pytest.approx([top, top], rel=1e-12)
+    assert np.max(np.abs(sols[0].blade_inflow - sols[1].blade_inflow)) < 2e-4
+    neg = dataclasses.replace(smp, gamma_panels=-smp.gamma_panels)
+    assert solve_free_wake(neg, st).gamma_tip == pytest.approx(-solve_free_wake(smp, st).gamma_tip)
 
 
 def test_blades_wear_the_same_wake_shifted(forward_trim):

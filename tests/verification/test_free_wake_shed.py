@@ -17,7 +17,13 @@ import numpy as np
 import pytest
 
 from rotorlab.aero.freewake.biot_savart import induced_velocity_reference
-from rotorlab.aero.freewake.wake import FreeWakeSettings, NearWake, sample_blade, solve_free_wake
+from rotorlab.aero.freewake.wake import (
+    FreeWakeSettings,
+    NearWake,
+    sample_blade,
+    solve_free_wake,
+    tip_vortex_panel,
+)
 from rotorlab.aero.inflow import LinearInflow
 from rotorlab.analyses.trim import TrimSettings, flight_condition, trim
 from rotorlab.definition import load_rotor
@@ -48,10 +54,7 @@ def forward_sample():
 
 def _peak(sample):
     """Panel of the circulation peak over the outboard half, by release azimuth."""
-    gp = sample.gamma_panels
-    centres = 0.5 * (sample.edges_r[1:] + sample.edges_r[:-1])
-    out = np.flatnonzero(centres >= 0.5 * sample.radius)
-    return out[np.argmax(np.abs(gp[:, out]), axis=1)]
+    return tip_vortex_panel(sample.gamma_panels, sample.edges_r, sample.radius)
 
 
 def _lattice(sample, sol, i, tip=None):

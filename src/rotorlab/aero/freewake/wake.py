@@ -20,8 +20,9 @@ whole cycles (:func:`cycle_average`).
 
 Filaments (strengths from the bound circulation by Kutta-Joukowski, ``Gamma = L' / (rho U)``):
 
-- the rolled-up tip vortex, of strength ``Gamma_max``, the bound-circulation peak over the
-  outboard half of the blade at the azimuth it left the blade, core from
+- the rolled-up tip vortex, of strength ``Gamma_max``, the bound-circulation peak (of the
+  rotor's lifting sign, :func:`tip_vortex_panel`) over the outboard half of the blade at
+  the azimuth it left the blade, core from
   ``r_c0`` with Squire growth;
 - a near-wake sheet of trailed lines from the panel edges inboard of the peak over the
   first ``NearWake.age_deg`` (strengths ``Gamma_{e-1} - Gamma_e``, which together carry
@@ -567,6 +568,28 @@ class FreeWakeSolution:
         }
 
 
+def tip_vortex_panel(gamma_panels, edges_r, radius: float) -> np.ndarray:
+    """Panel whose circulation the tip vortex carries, by release azimuth: (n,) indices.
+
+    The rolled-up tip vortex takes the trailed vorticity outboard of the circulation
+    peak, whose net is the peak's circulation (Kelvin: the circulation about the whole
+    outboard trailed region is the bound circulation where it starts).  The peak is the
+    largest circulation of the rotor's lifting sign over the outboard half (``r >=
+    R / 2``), ``s Gamma`` with ``s`` the sign of the revolution's ``sum Gamma r``.  A
+    tip loaded against that sign (the advancing tip of a descent with higher-harmonic
+    pitch, HART II's MN and MV) therefore rolls up into the same vortex of the net
+    circulation: the largest ``|Gamma|`` instead would release a tip vortex of the
+    negative tip's circulation wherever it outweighs the inboard peak, of the wrong
+    net and jumping in sign from one release azimuth or one trim to the next, which
+    kept the coupled trims of MN and MV from converging (docs/freewake.md).
+    """
+    gp = np.asarray(gamma_panels, float)
+    centres = 0.5 * (edges_r[1:] + edges_r[:-1])
+    outboard = np.flatnonzero(centres >= 0.5 * radius)
+    sign = 1.0 if float(np.sum(gp * centres[None, :])) >= 0 else -1.0
+    return outboard[np.argmax(sign * gp[:, outboard], axis=1)]
+
+
 def core_radii(settings: FreeWakeSettings, chord: float, omega: float, ages):
     """Tip-vortex core radius (m) at wake ages ``ages`` (rad), Squire growth."""
     return squire_core_radius(
@@ -620,8 +643,7 @@ def solve_free_wake(
     gp = sample.gamma_panels  # (n, E)
     E = gp.shape[1]
     centres = 0.5 * (sample.edges_r[1:] + sample.edges_r[:-1])
-    outboard = np.flatnonzero(centres >= 0.5 * R)
-    peak = outboard[np.argmax(np.abs(gp[:, outboard]), axis=1)]  # (n,)
+    peak = tip_vortex_panel(gp, sample.edges_r, R)  # (n,)
     gamma_tip = gp[np.arange(n), peak]
     ages = (np.arange(J + F) + 0.5) * d
     rc_tip = core_radii(st, sample.chord, Om, ages)
