@@ -67,8 +67,9 @@ def test_crossings_of_a_helix_in_closed_form():
     assert len(got) == 4 * 2 * 2
 
 
-@pytest.fixture(scope="module")
-def bl_comparison():
+@pytest.fixture(scope="module", params=["BL", "MN", "MV"])
+def comparison(request):
+    """The study's coupled free-wake trim of a case and its vortices against the PIV."""
     from rotorlab.aero.freewake.wake import FreeWakeSettings
     from rotorlab.analyses.freewake import free_wake_trim
     from rotorlab.analyses.trim import TrimSettings
@@ -76,17 +77,23 @@ def bl_comparison():
     from rotorlab.definition import load_rotor
     from rotorlab.definition.study import load_study
 
-    study, _ = load_study("hart2-bl")
+    case = request.param
+    study, _ = load_study(f"hart2-{case.lower()}")
     fw = free_wake_trim(load_rotor(study.rotors[0]), study.flights[0], study.target,
                         settings=TrimSettings(harmonics=study.numerics.harmonics),
                         wake=FreeWakeSettings(azimuth_step_deg=study.numerics.wake_step_deg,
                                               free_turns=study.numerics.wake_turns))  # fmt: skip
-    return hart2_vortex_comparison(fw.wake, "BL")
+    col = read_dataset("hart2-vortex-positions")["columns"]
+    return int(np.sum(col["case"] == case)), hart2_vortex_comparison(fw.wake, case)
 
 
-def test_every_measured_vortex_has_a_computed_crossing(bl_comparison):
-    assert bl_comparison["paired"] == bl_comparison["measured"] == 46
+def test_every_measured_vortex_has_a_computed_crossing(comparison):
+    n, cmp = comparison
+    assert cmp["paired"] == cmp["measured"] == n
 
 
-def test_free_wake_vortex_heights_within_a_chord_rms(bl_comparison):
-    assert bl_comparison["all"]["rms_dz_m"] < CHORD
+def test_free_wake_vortex_heights_within_a_chord_rms(comparison):
+    """Also with the 3/rev HHC (MN, MV), whose coupled trims converge since the tip
+    vortex carries the net circulation of a tip loaded against the rotor."""
+    _, cmp = comparison
+    assert cmp["all"]["rms_dz_m"] < CHORD
