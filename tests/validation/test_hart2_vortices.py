@@ -69,7 +69,7 @@ def test_crossings_of_a_helix_in_closed_form():
 
 @pytest.fixture(scope="module", params=["BL", "MN", "MV"])
 def comparison(request):
-    """The study's coupled free-wake trim of a case and its vortices against the PIV."""
+    """Return a case's count of measured vortices and its coupled wake's comparison."""
     from rotorlab.aero.freewake.wake import FreeWakeSettings
     from rotorlab.analyses.freewake import free_wake_trim
     from rotorlab.analyses.trim import TrimSettings
@@ -93,7 +93,10 @@ def test_every_measured_vortex_has_a_computed_crossing(comparison):
 
 
 def test_free_wake_vortex_heights_within_a_chord_rms(comparison):
-    """Also with the 3/rev HHC (MN, MV), whose coupled trims converge since the tip
-    vortex carries the net circulation of a tip loaded against the rotor."""
+    """Within a chord RMS, also with the 3/rev HHC (MN, MV).
+
+    Their coupled trims converge since the tip vortex carries the net circulation of a
+    tip loaded against the rotor.
+    """
     _, cmp = comparison
     assert cmp["all"]["rms_dz_m"] < CHORD
