@@ -53,7 +53,12 @@ from rotorlab.aero.inflow import UniformInflow
 from rotorlab.analyses.freewake import free_wake_trim, low_speed_wake
 from rotorlab.analyses.trim import TrimSettings, flight_condition, solidity, trim
 from rotorlab.analyses.validation import landgrebe_tip_vortex
-from rotorlab.analyses.vortex_rings import helix_speed, ring_stack_descent, trailer_speed
+from rotorlab.analyses.vortex_rings import (
+    helix_speed,
+    ring_stack_descent,
+    trailer_speed,
+    wake_trajectory,
+)
 from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import WindTunnelTrim
 
@@ -311,21 +316,12 @@ def own_wake_speeds(lin, st: FreeWakeSettings, degs):
     sol = solve_free_wake(smp, st)
     if not sol.converged:
         raise RuntimeError(f"the tip-vortex-only wake did not converge: {sol.history[-3:]}")
-    P = np.concatenate([sol.geometry[0], sol.far[0]], axis=0)
-    n = sol.psi.size
-    d = 2 * np.pi / n
-    wake_ages = np.arange(P.shape[0]) * d
-    r, z = np.hypot(P[:, 0], P[:, 1]), P[:, 2]
-
-    def own(age):
-        return np.interp(age, wake_ages, r), np.interp(age, wake_ages, z)
-
+    own, wake_ages, speed = wake_trajectory(sol)
     g = float(np.mean(sol.gamma_tip))
     core = free_wake_core(st, smp.chord, om)
     out = []
     for deg in degs:
-        j = deg * n // 360
-        vz = (z[j + 1] - z[j - 1]) / (2 * d) * om
+        vz = speed(deg, om)
         a = math.radians(deg)
         h = helix_speed(own, a, 4, g, core(a), wake_ages[-1])
         v, _, _ = ring_stack_descent(own, [a], 4, g, core, wake_ages[-1])

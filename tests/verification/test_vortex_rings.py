@@ -24,6 +24,7 @@ from rotorlab.analyses.vortex_rings import (
     ring_axial_velocity,
     ring_stack_descent,
     trailer_speed,
+    wake_trajectory,
 )
 from rotorlab.definition import load_rotor
 from rotorlab.definition.flight import WindTunnelTrim
@@ -136,19 +137,10 @@ def test_the_relaxed_free_wake_moves_as_its_own_helices_say():
     smp = sample_blade(lin, st.azimuths(4), st)
     sol = solve_free_wake(smp, st)
     assert sol.converged
-    P = np.concatenate([sol.geometry[0], sol.far[0]], axis=0)
-    n = sol.psi.size
-    d = 2 * np.pi / n
-    ages = np.arange(P.shape[0]) * d
-    r, z = np.hypot(P[:, 0], P[:, 1]), P[:, 2]
-
-    def own(age):
-        return np.interp(age, ages, r), np.interp(age, ages, z)
-
+    own, ages, speed = wake_trajectory(sol)
     g = float(np.mean(sol.gamma_tip))
     for deg in (270, 360, 450, 630):
-        j = deg * n // 360
-        vz = (z[j + 1] - z[j - 1]) / (2 * d) * om
+        vz = speed(deg, om)
         a = math.radians(deg)
         rc = float(core_radii(st, smp.chord, om, np.array([a]))[0])
         assert vz == pytest.approx(helix_speed(own, a, 4, g, rc, ages[-1]), rel=0.03), deg

@@ -153,3 +153,28 @@ def trailer_speed(point, trailers, strengths, nb: int, core_radius: float, top: 
                                  np.full(zeta.size - 1, core_radius))  # fmt: skip
             w += float(v[0, 2])
     return w
+
+
+def wake_trajectory(solution):
+    """Return the reference blade's tip vortex of a free wake, as the models here take it.
+
+    ``solution``: a ``rotorlab.aero.freewake.wake.FreeWakeSolution``.  Returns
+    ``(traj, ages, speed)``: ``traj(zeta) -> (r, z)`` (m) interpolating the free and far
+    markers of azimuth 0 by wake age ``zeta`` (rad), their ages ``ages`` (rad), and
+    ``speed(age_deg, omega)``, the markers' axial speed (m/s) at ``age_deg`` by central
+    differences over one step.
+    """
+    P = np.concatenate([solution.geometry[0], solution.far[0]], axis=0)
+    n = solution.psi.size
+    d = 2 * np.pi / n
+    ages = np.arange(P.shape[0]) * d
+    r, z = np.hypot(P[:, 0], P[:, 1]), P[:, 2]
+
+    def traj(age):
+        return np.interp(age, ages, r), np.interp(age, ages, z)
+
+    def speed(age_deg, omega):
+        j = round(age_deg * n / 360)
+        return (z[j + 1] - z[j - 1]) / (2 * d) * omega
+
+    return traj, ages, speed
