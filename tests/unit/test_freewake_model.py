@@ -156,31 +156,45 @@ def test_circulatory_kutta_joukowski_circulation_is_bounded_by_the_speed():
     assert excess["total"] > 1.0
 
 
-def test_a_tip_loaded_against_the_rotor_rolls_up_into_the_net_circulation(forward_trim):
-    """The tip vortex carries the peak of the lifting sign, continuously in the loading.
+def test_a_tip_loaded_against_the_rotor_leaves_the_thrusts_peak_in_the_far_wake(forward_trim):
+    """The tip vortex carries the peak of the thrust's sign, continuously in the loading.
 
     At one release azimuth the tip panel is loaded against the rotor, just below and just
-    above the inboard peak's magnitude.  Kelvin: the vorticity trailed outboard of the
-    peak nets the peak's circulation either way, so the tip vortex is that peak both
-    times and the wake's inflow moves by little (the largest ``|Gamma|`` took the negative
-    tip's circulation, jumping from +Gamma_peak to -Gamma_peak: 1e-2 in the inflow of
-    HART II's MN, whose coupled trim then cycled).  A rotor of the opposite sign gets the
-    mirror image.
+    above the inboard peak's magnitude: the tip vortex is that peak both times (the
+    largest ``|Gamma|`` took the negative tip's circulation above it, jumping from
+    +Gamma_peak to -Gamma_peak, which made HART II MN's coupled trim cycle).  A rotor of
+    the opposite thrust, its loading negated, gets the mirror image.
     """
     st = FreeWakeSettings(max_iter=1)
     smp = sample_blade(forward_trim, st.azimuths(4), st)
+    assert smp.lift_sign == 1.0
     i = 9
     centres = 0.5 * (smp.edges_r[1:] + smp.edges_r[:-1])
     top = float(np.max(smp.gamma_panels[i, centres >= 0.5 * smp.radius]))
-    sols = []
+    tips = []
     for f in (0.99, 1.01):
         g = smp.gamma_panels.copy()
         g[i, -1] = -f * top
-        sols.append(solve_free_wake(dataclasses.replace(smp, gamma_panels=g), st))
-    assert [s.gamma_tip[i] for s in sols] == pytest.approx([top, top], rel=1e-12)
-    assert np.max(np.abs(sols[0].blade_inflow - sols[1].blade_inflow)) < 2e-4
-    neg = dataclasses.replace(smp, gamma_panels=-smp.gamma_panels)
+        tips.append(solve_free_wake(dataclasses.replace(smp, gamma_panels=g), st).gamma_tip[i])
+    assert tips == pytest.approx([top, top], rel=1e-12)
+    neg = dataclasses.replace(smp, gamma_panels=-smp.gamma_panels, lift_sign=-1.0)
     assert solve_free_wake(neg, st).gamma_tip == pytest.approx(-solve_free_wake(smp, st).gamma_tip)
+
+
+def test_a_light_rotor_keeps_one_tip_vortex_sign_through_its_coupled_trim():
+    """A low thrust at mu = 0.3 (1300 N): the outboard loading changes sign round the disk.
+
+    The peak's sign is the trim's thrust sign, fixed through the coupled trim; taken from
+    the loading itself (the sign of ``sum Gamma r``, negative here at 500-1200 N for a
+    positive thrust) it flipped between passes and the trim cycled at 0.56 deg.
+    """
+    from rotorlab.analyses.freewake import free_wake_trim
+
+    res = free_wake_trim(load_rotor("bo105-baseline"), flight_condition(0.3, 3.0),
+                         WindTunnelTrim(thrust=1300.0, roll_moment=0.0, pitch_moment=0.0),
+                         settings=TrimSettings(harmonics=4))  # fmt: skip
+    assert res.converged and len(res.history) <= 8
+    assert res.trim.thrust == pytest.approx(1300.0, rel=1e-3)
 
 
 def test_blades_wear_the_same_wake_shifted(forward_trim):

@@ -54,7 +54,7 @@ def forward_sample():
 
 def _peak(sample):
     """Panel of the circulation peak over the outboard half, by release azimuth."""
-    return tip_vortex_panel(sample.gamma_panels, sample.edges_r, sample.radius)
+    return tip_vortex_panel(sample.gamma_panels, sample.edges_r, sample.radius, sample.lift_sign)
 
 
 def _lattice(sample, sol, i, tip=None):

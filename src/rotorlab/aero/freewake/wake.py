@@ -349,6 +349,9 @@ class BladeSample:
         Bound circulation on each panel (m^2/s), Kutta-Joukowski from the section lift.
     release : (n, 3) array
         Tip-vortex release point (m).
+    lift_sign : float
+        ``+1`` for a rotor of positive mean thrust (the trim's), ``-1`` for negative: the
+        sign of the circulation peak the tip vortex carries (:func:`tip_vortex_panel`).
     """
 
     __repr__ = brief_repr
@@ -367,6 +370,7 @@ class BladeSample:
     mu: float
     free_stream_inflow: float
     mean_inflow: float
+    lift_sign: float = 1.0
 
 
 def sample_blade(trim_result, n: int, settings: FreeWakeSettings) -> BladeSample:
@@ -438,6 +442,7 @@ def sample_blade(trim_result, n: int, settings: FreeWakeSettings) -> BladeSample
         mu=float(op.advance_ratio),
         free_stream_inflow=float(op.free_stream_inflow),
         mean_inflow=lam_i,
+        lift_sign=1.0 if tr.thrust >= 0 else -1.0,
     )
 
 
@@ -568,25 +573,26 @@ class FreeWakeSolution:
         }
 
 
-def tip_vortex_panel(gamma_panels, edges_r, radius: float) -> np.ndarray:
+def tip_vortex_panel(gamma_panels, edges_r, radius: float, sign: float = 1.0) -> np.ndarray:
     """Panel whose circulation the tip vortex carries, by release azimuth: (n,) indices.
 
-    The rolled-up tip vortex takes the trailed vorticity outboard of the circulation
-    peak, whose net is the peak's circulation (Kelvin: the circulation about the whole
-    outboard trailed region is the bound circulation where it starts).  The peak is the
-    largest circulation of the rotor's lifting sign over the outboard half (``r >=
-    R / 2``), ``s Gamma`` with ``s`` the sign of the revolution's ``sum Gamma r``.  A
-    tip loaded against that sign (the advancing tip of a descent with higher-harmonic
-    pitch, HART II's MN and MV) therefore rolls up into the same vortex of the net
-    circulation: the largest ``|Gamma|`` instead would release a tip vortex of the
-    negative tip's circulation wherever it outweighs the inboard peak, of the wrong
-    net and jumping in sign from one release azimuth or one trim to the next, which
-    kept the coupled trims of MN and MV from converging (docs/freewake.md).
+    The largest ``sign Gamma`` over the outboard half (``r >= R / 2``), ``sign`` the
+    rotor's thrust sign (``BladeSample.lift_sign``, fixed through a trim).  Any split of
+    the trailed lines conserves circulation (those outboard of panel ``p`` net
+    ``Gamma_p``, Kelvin); the choice decides what outlives the near-wake sheet, the tip
+    vortex alone.  Taking the peak of the thrust's sign gives the far wake the net
+    circulation of the blade's outboard lifting vorticity, and it moves continuously with
+    the loading.  The largest ``|Gamma|`` instead took the circulation of a tip loaded
+    against the rotor (the advancing tip of a descent with higher-harmonic pitch, HART
+    II's MN and MV) wherever it outweighed the inboard peak: a far wake of the wrong
+    sign there, jumping from one sign to the other from one trim to the next, which kept
+    those coupled trims from converging (docs/freewake.md, "The tip vortex's strength").
+    What neither gives is the pair such a tip really trails (a tip vortex against the
+    rotor and a stronger one of the thrust's sign inboard).
     """
     gp = np.asarray(gamma_panels, float)
     centres = 0.5 * (edges_r[1:] + edges_r[:-1])
     outboard = np.flatnonzero(centres >= 0.5 * radius)
-    sign = 1.0 if float(np.sum(gp * centres[None, :])) >= 0 else -1.0
     return outboard[np.argmax(sign * gp[:, outboard], axis=1)]
 
 
@@ -643,7 +649,7 @@ def solve_free_wake(
     gp = sample.gamma_panels  # (n, E)
     E = gp.shape[1]
     centres = 0.5 * (sample.edges_r[1:] + sample.edges_r[:-1])
-    peak = tip_vortex_panel(gp, sample.edges_r, R)  # (n,)
+    peak = tip_vortex_panel(gp, sample.edges_r, R, sample.lift_sign)  # (n,)
     gamma_tip = gp[np.arange(n), peak]
     ages = (np.arange(J + F) + 0.5) * d
     rc_tip = core_radii(st, sample.chord, Om, ages)
