@@ -16,6 +16,7 @@ from rotorlab.aero.freewake.wake import (
     FreeWakeSettings,
     NearWake,
     cycle_average,
+    lumped_circulation,
     sample_blade,
     solve_free_wake,
 )
@@ -179,6 +180,44 @@ def test_a_tip_loaded_against_the_rotor_leaves_the_thrusts_peak_in_the_far_wake(
     assert tips == pytest.approx([top, top], rel=1e-12)
     neg = dataclasses.replace(smp, gamma_panels=-smp.gamma_panels, lift_sign=-1.0)
     assert solve_free_wake(neg, st).gamma_tip == pytest.approx(-solve_free_wake(smp, st).gamma_tip)
+
+
+def test_the_tip_vortex_takes_the_outboard_envelope_of_a_two_peaked_loading():
+    """Two maxima with a dip between: the envelope roll-up keeps the dip's lines in the sheet.
+
+    ``lumped_circulation`` (the outboard envelope, the running maximum from the tip
+    inward) is written here as its definition: for a single-peaked blade it is the loading
+    outboard of the peak and the peak inboard of it (the lines outboard of the peak roll
+    up, as before); for a two-peaked one the lines of the dip between the maxima stay in
+    the sheet, whichever maximum is the larger, so the sheet and the tip vortex move by
+    as little as the loading does when the maxima trade places.  Taking the lines outboard
+    of the larger maximum instead moves +-3.8 m^2/s of lines in and out of the sheet
+    there (HART II MN at psi = 80 deg with ``low_speed_wake()``, whose trim then cycled):
+    the default roll-up, ``"peak"``, which the second half checks.
+    """
+    edges = np.linspace(0.2, 1.0, 11)
+    x = 0.5 * (edges[1:] + edges[:-1])
+    single = np.array([1.0, 1.4, 1.8, 2.2, 2.6, 3.0, 3.4, 3.6, 3.0, 1.2])
+    lumped = lumped_circulation(single[None], edges, 1.0, rule="envelope")[0]
+    p = int(np.argmax(single))
+    assert lumped == pytest.approx(np.where(np.arange(10) < p, single[p], single))
+
+    def two(outer):
+        return np.array([[1.0, 1.5, 2.0, 2.6, 3.0, 3.2, 2.0, 0.5, outer, 1.0]])
+
+    k0 = int(np.flatnonzero(x >= 0.5)[0])
+    for outer in (3.19, 3.21):
+        g = two(outer)[0]
+        env = np.array([g[max(e, k0) :].max() for e in range(10)])
+        assert lumped_circulation(g[None], edges, 1.0, rule="envelope")[0] == pytest.approx(env)
+    assert x[5] >= 0.5  # both maxima in the outboard half
+    lo, hi = (lumped_circulation(two(v), edges, 1.0, rule="envelope") for v in (3.19, 3.21))
+    # the sheet's lines (the loading minus its envelope) differ by the loading's change
+    assert np.max(np.abs((two(3.21) - hi) - (two(3.19) - lo))) <= 0.02 + 1e-12
+    # the default lumps the lines outboard of the larger maximum: a jump of the dip's depth
+    lo, hi = (lumped_circulation(two(v), edges, 1.0, rule="peak") for v in (3.19, 3.21))
+    assert lo[0] == pytest.approx(np.where(np.arange(10) < 5, 3.2, two(3.19)[0]))
+    assert np.max(np.abs((two(3.21) - hi) - (two(3.19) - lo))) > 2.0
 
 
 def test_a_light_rotor_keeps_one_tip_vortex_sign_through_its_coupled_trim():

@@ -52,16 +52,59 @@ def forward_sample():
     return dataclasses.replace(smp, gamma_panels=g), st
 
 
+@pytest.fixture(scope="module")
+def dipped_sample(forward_sample):
+    """Return the same with a dip at 0.8 of the span, and the envelope roll-up.
+
+    A loading with two maxima: the outer is the larger at some azimuths and the inner at
+    others (a blade-vortex interaction's loading); ``tip_rollup = "envelope"`` keeps the
+    dip's lines in the sheet.
+    """
+    smp, st = forward_sample
+    x = np.linspace(0.0, 1.0, smp.gamma_panels.shape[1])[None, :]
+    psi = smp.psi[:, None]
+    dip = 1 - 0.8 * np.exp(-(((x - 0.8) / 0.06) ** 2))
+    g = smp.gamma_panels * dip * (1 + 0.5 * x * np.cos(psi) * (x > 0.85))
+    return dataclasses.replace(smp, gamma_panels=g), dataclasses.replace(st, tip_rollup="envelope")
+
+
 def _peak(sample):
     """Panel of the circulation peak over the outboard half, by release azimuth."""
     return tip_vortex_panel(sample.gamma_panels, sample.edges_r, sample.radius, sample.lift_sign)
+
+
+def _trailed(sample, rule="peak"):
+    """Trailed-line strengths of the sheet (n, E), from the definition (a positive rotor).
+
+    ``"peak"``: the lines inboard of the peak, ``Gamma_{e-1} - Gamma_e``.  ``"envelope"``:
+    the loading minus its outboard envelope (the running maximum of the loading from the
+    tip inward over the outboard half, the peak inboard of it), whose lines roll up into
+    the tip vortex: ``(Gamma_{e-1} - Gamma_e) - (L_{e-1} - L_e)``, nothing lumped at the
+    root.
+    """
+    gp = sample.gamma_panels
+    n, E = gp.shape
+    centres = 0.5 * (sample.edges_r[1:] + sample.edges_r[:-1])
+    k0 = int(np.flatnonzero(centres >= 0.5 * sample.radius)[0])
+    peak = _peak(sample)
+    trail = np.zeros((n, E))
+    for c in range(n):
+        if rule == "peak":
+            for e in range(peak[c] + 1):
+                trail[c, e] = (gp[c, e - 1] if e else 0.0) - gp[c, e]
+            continue
+        env = [gp[c, max(e, k0) :].max() for e in range(E)]
+        for e in range(E):
+            g_in, l_in = (gp[c, e - 1], env[e - 1]) if e else (0.0, env[0])
+            trail[c, e] = (g_in - gp[c, e]) - (l_in - env[e])
+    return trail
 
 
 def _lattice(sample, sol, i, tip=None):
     """Segments (start, end, strength) of the reference blade's near wake at time i.
 
     Written from the definition: bound vortices ``Gamma_e``; trailed lines at the edges
-    inboard of the peak, ``Gamma_{e-1} - Gamma_e`` averaged over the two releases of each
+    of the loading minus its outboard envelope (``_trailed``) averaged over the two releases of each
     segment; the tip vortex, ``Gamma_max`` averaged likewise, over the near-wake ages and
     one more segment; the shed segments of ``sol.shed`` joining adjacent edges at each
     age, the outermost one ending on the tip-vortex marker (``tip``, (n, ages, 3): the
@@ -70,7 +113,7 @@ def _lattice(sample, sol, i, tip=None):
     n, E = sample.gamma_panels.shape
     near, P = sol.near[i], (sol.geometry if tip is None else tip)[i]
     K = near.shape[0] - 1
-    gp, peak = sample.gamma_panels, _peak(sample)
+    gp = sample.gamma_panels
     starts, ends, g = [], [], []
 
     def add(a, b, s):
@@ -80,10 +123,7 @@ def _lattice(sample, sol, i, tip=None):
 
     for e in range(E):
         add(sample.edges[i, e], sample.edges[i, e + 1], gp[i, e])
-    trail = np.zeros((n, E))
-    for c in range(n):
-        for e in range(peak[c] + 1):
-            trail[c, e] = (gp[c, e - 1] if e else 0.0) - gp[c, e]
+    trail = _trailed(sample, sol.settings.tip_rollup)
     for k in range(K):
         a, b = (i - k) % n, (i - k - 1) % n
         for e in range(E):
@@ -103,13 +143,15 @@ def _balance(point, starts, ends, g):
     return float(g[into].sum() - g[out].sum())
 
 
-def test_shed_lattice_conserves_vorticity_at_every_interior_node(forward_sample):
+@pytest.mark.parametrize("name", ["forward_sample", "dipped_sample"])
+def test_shed_lattice_conserves_vorticity_at_every_interior_node(request, name):
     """Helmholtz at the near-wake lattice's nodes, for circulation varying with azimuth.
 
     Interior sheet nodes (ages 1 .. K - 1, every edge), the tip-vortex nodes of ages
-    1 .. K and the blade's nodes inboard of the peak: in = out to round-off.
+    1 .. K and the blade's nodes inboard of the peak: in = out to round-off.  Also for a
+    loading with two maxima, whose dip's lines stay in the sheet.
     """
-    smp, st = forward_sample
+    smp, st = request.getfixturevalue(name)
     sol = solve_free_wake(smp, dataclasses.replace(st, max_iter=2))
     n, E = smp.gamma_panels.shape
     K = sol.near.shape[1] - 1
@@ -358,12 +400,7 @@ def test_root_vortex_is_what_the_lifting_line_sees(forward_sample):
     off = solve_free_wake(smp, dataclasses.replace(st, near_wake=NearWake(age_deg=60.0)))
     n, E = smp.gamma_panels.shape
     K = on.near.shape[1] - 1
-    peak = _peak(smp)
-    gp = smp.gamma_panels
-    trail = np.zeros((n, E))
-    for c in range(n):
-        for e in range(peak[c] + 1):
-            trail[c, e] = (gp[c, e - 1] if e else 0.0) - gp[c, e]
+    trail = _trailed(smp)
     d, om, R = 2 * np.pi / n, smp.omega, smp.radius
     v = om * R * np.array([smp.mu, 0.0, -smp.free_stream_inflow - smp.mean_inflow])
     gt = on.gamma_tip

@@ -8,10 +8,13 @@ the near-wake ages) and panel edge ``e = 0 .. E`` (root cutout to tip), node ``(
 being the tip-vortex marker of age ``k``.  Strip ``e`` (between edges ``e`` and ``e+1``)
 between ages ``k`` and ``k+1`` is a ring of circulation ``G_r[k, e]`` (m^2/s):
 
-- the strip circulation released at azimuth ``c`` is ``G_e(c) = Gamma_e(c)`` inboard of
-  the circulation peak and ``Gamma_max(c)`` from the peak outward (the outboard panels
-  roll up into the tip vortex, so the trailed lines there carry nothing and the tip
-  vortex, the lattice's edge ``E``, carries ``Gamma_max``);
+- the strip circulation released at azimuth ``c`` is ``G_e(c) = Gamma_e(c) - L_e(c) +
+  Gamma_max(c)``, ``L`` the part of the loading whose lines roll up into the tip vortex
+  (``rotorlab.aero.freewake.wake.lumped_circulation``: the outboard envelope); for a
+  blade single-peaked outboard that is ``Gamma_e`` inboard of the peak and ``Gamma_max``
+  from the peak outward (the outboard panels roll up into the tip vortex, so the trailed
+  lines there carry nothing and the tip vortex, the lattice's edge ``E``, carries
+  ``Gamma_max``);
 - ``G_r[k, e] = (G_e(psi - k dpsi) + G_e(psi - (k+1) dpsi)) / 2``, the mean of the two
   releases that bound the ring: the trailed line at edge ``e`` between ages ``k`` and
   ``k+1`` then carries ``G_r[k, e-1] - G_r[k, e]`` and the tip vortex ``G_r[k, E-1]``,
@@ -50,16 +53,16 @@ from __future__ import annotations
 import numpy as np
 
 
-def strip_circulation(gamma_panels, peak):
-    """Strip circulation ``G_e(c)`` of the lattice (n, E), m^2/s.
+def strip_circulation(gamma_panels, lumped):
+    """Strip circulation ``G_e(c) = Gamma_e - L_e + Gamma_max`` of the lattice (n, E), m^2/s.
 
-    ``gamma_panels`` (n, E) is the bound circulation by release azimuth, ``peak`` (n,) the
-    panel of its peak; from the peak outward the strip carries ``Gamma_max``.
+    ``gamma_panels`` (n, E) is the bound circulation by release azimuth and ``lumped``
+    (n, E) its part rolled up into the tip vortex (``lumped_circulation``), whose
+    ``L_0 = Gamma_max``.
     """
     gp = np.asarray(gamma_panels, float)
-    n, E = gp.shape
-    g_max = gp[np.arange(n), peak]
-    return np.where(np.arange(E)[None, :] >= np.asarray(peak)[:, None], g_max[:, None], gp)
+    lumped = np.asarray(lumped, float)
+    return gp - lumped + lumped[:, :1]
 
 
 def ring_circulation(strips, K: int):

@@ -24,9 +24,11 @@ Filaments (strengths from the bound circulation by Kutta-Joukowski, ``Gamma = L'
   rotor's lifting sign, :func:`tip_vortex_panel`) over the outboard half of the blade at
   the azimuth it left the blade, core from
   ``r_c0`` with Squire growth;
-- a near-wake sheet of trailed lines from the panel edges inboard of the peak over the
-  first ``NearWake.age_deg`` (strengths ``Gamma_{e-1} - Gamma_e``, which together carry
-  ``-Gamma_max``, so the trailed vorticity sums to zero); it moves rigidly with the free
+- a near-wake sheet of trailed lines from the panel edges over the first
+  ``NearWake.age_deg``: the lines the tip vortex does not take (:func:`lumped_circulation`,
+  ``FreeWakeSettings.tip_rollup``), by default those inboard of the peak,
+  ``Gamma_{e-1} - Gamma_e``; together
+  they carry ``-Gamma_max``, so the trailed vorticity sums to zero; it moves rigidly with the free
   stream and the mean induced inflow, and ends where the tip vortex has rolled up;
 - the bound vortices of every blade (as sources for the markers only: a blade's own bound
   vortex induces nothing on its own lifting line, and strip theory carries the rest);
@@ -248,6 +250,15 @@ class FreeWakeSettings:
         0.98 instead of Saffman's 1.76 m/s).  With it on, the filament within 30 deg of
         wake age (at least 3 segments) on either side of each marker is replaced by its
         local induction, which a segmented ring then reproduces to 0.1 %.
+    tip_rollup : {"peak", "envelope"}
+        Which trailed lines roll up into the tip vortex (:func:`lumped_circulation`):
+        those outboard of the circulation peak (default), or those of the loading's
+        outboard envelope, which keeps the dip of a loading with two maxima in the sheet
+        and is continuous where the maxima trade places (the default jumps there; with
+        ``"envelope"`` ``low_speed_wake()`` converges on HART II MN, which it does not
+        otherwise).  The same for a blade single-peaked outboard; not the default yet
+        because it moves the mu = 0.25 trims' 4/rev hub loads by up to 10 % (the study
+        regression channels), which the documents were measured without.
     kernel : {"auto", "cpu", "gpu"}
         Biot-Savart kernel: ``"auto"`` uses the GPU kernel for calls of at least 1e6
         interactions when a CUDA GPU is present (``rotorlab.aero.freewake.gpu``), the
@@ -279,6 +290,7 @@ class FreeWakeSettings:
     panel_circulation: str = "centre"
     kutta_joukowski_lift: str = "total"
     local_induction: bool = False
+    tip_rollup: str = "peak"
 
     def __post_init__(self):
         _check(0 < self.azimuth_step_deg <= 30, "FreeWakeSettings.azimuth_step_deg",
@@ -303,6 +315,8 @@ class FreeWakeSettings:
                "which the control points are placed against)")  # fmt: skip
         _check(self.kernel in ("auto", "cpu", "gpu"), "FreeWakeSettings.kernel", self.kernel,
                "'auto', 'cpu' or 'gpu'")  # fmt: skip
+        _check(self.tip_rollup in ("peak", "envelope"), "FreeWakeSettings.tip_rollup",
+               self.tip_rollup, "'peak' or 'envelope'")  # fmt: skip
         _check(self.tol > 0 and self.max_iter >= 1, "FreeWakeSettings.tol/max_iter",
                (self.tol, self.max_iter), "tol > 0 and max_iter >= 1")  # fmt: skip
         _check(self.average_sweeps >= 0, "FreeWakeSettings.average_sweeps",
@@ -596,6 +610,39 @@ def tip_vortex_panel(gamma_panels, edges_r, radius: float, sign: float = 1.0) ->
     return outboard[np.argmax(sign * gp[:, outboard], axis=1)]
 
 
+def lumped_circulation(gamma_panels, edges_r, radius: float, sign: float = 1.0,
+                       rule: str = "envelope") -> np.ndarray:  # fmt: skip
+    """Return the part of the bound circulation whose trailed lines the tip vortex takes (n, E).
+
+    ``L_e = s max_{e' >= e} s Gamma_e'`` over the outboard half (``r >= R / 2``), the
+    outboard envelope of the loading (its running maximum from the tip inward, of the
+    thrust's sign ``s``), and ``Gamma_max`` inboard of it: the lines trailed by ``L`` (its
+    fall from ``Gamma_max`` to the tip) roll up into the tip vortex, which so carries
+    ``L_0 = Gamma_max``; the lines of ``Gamma - L`` stay in the sheet.  For a blade
+    single-peaked outboard (falling monotonically from the peak, through a tip loaded
+    against the rotor or not) ``L`` is ``Gamma`` outboard of the peak: the sheet is the
+    lines inboard of it.  Where the loading has two maxima (a blade-vortex interaction's
+    dip between them) the dip's lines stay in the sheet as a closed loop of zero net
+    circulation, whichever maximum is the larger, so the split is continuous in the
+    loading; taking the lines outboard of the larger maximum instead lumped the dip's
+    lines in and out of the tip vortex as the two maxima traded places, a jump that kept
+    ``low_speed_wake()`` on HART II MN from converging (docs/freewake.md, "The tip
+    vortex's strength").  ``rule = "peak"`` gives that split instead (the lines outboard
+    of the peak; ``FreeWakeSettings.tip_rollup``).
+    """
+    gp = np.asarray(gamma_panels, float)
+    if rule == "peak":
+        # The lines outboard of the peak (FreeWakeSettings.tip_rollup's default).
+        pk = tip_vortex_panel(gp, edges_r, radius, sign)
+        top = gp[np.arange(gp.shape[0]), pk]
+        return np.where(np.arange(gp.shape[1])[None, :] < pk[:, None], top[:, None], gp)
+    centres = 0.5 * (edges_r[1:] + edges_r[:-1])
+    k0 = int(np.flatnonzero(centres >= 0.5 * radius)[0])
+    env = np.maximum.accumulate((sign * gp)[:, ::-1], axis=1)[:, ::-1]
+    env[:, :k0] = env[:, k0 : k0 + 1]
+    return sign * env
+
+
 def core_radii(settings: FreeWakeSettings, chord: float, omega: float, ages):
     """Tip-vortex core radius (m) at wake ages ``ages`` (rad), Squire growth."""
     return squire_core_radius(
@@ -651,6 +698,7 @@ def solve_free_wake(
     centres = 0.5 * (sample.edges_r[1:] + sample.edges_r[:-1])
     peak = tip_vortex_panel(gp, sample.edges_r, R, sample.lift_sign)  # (n,)
     gamma_tip = gp[np.arange(n), peak]
+    lumped = lumped_circulation(gp, sample.edges_r, R, sample.lift_sign, st.tip_rollup)
     ages = (np.arange(J + F) + 0.5) * d
     rc_tip = core_radii(st, sample.chord, Om, ages)
     rel = (np.arange(n)[:, None] - np.arange(J + F + 1)[None, :]) % n
@@ -662,8 +710,9 @@ def solve_free_wake(
     if nw is not None:
         K = max(round(math.radians(nw.age_deg) / d), 1)
         g_ext = np.concatenate([np.zeros((n, 1)), gp], axis=1)  # Gamma_{-1} = 0
-        trail = g_ext[:, :-1] - g_ext[:, 1:]  # (n, E) edges 0..E-1
-        trail = np.where(np.arange(E)[None, :] <= peak[:, None], trail, 0.0)
+        l_ext = np.concatenate([lumped[:, :1], lumped], axis=1)  # nothing lumped at the root
+        # (n, E) edges 0..E-1: the lines of Gamma - L (those of L are the tip vortex's)
+        trail = (g_ext[:, :-1] - g_ext[:, 1:]) - (l_ext[:, :-1] - l_ext[:, 1:])
         k = np.arange(K + 1)
         rel_nw = (np.arange(n)[:, None] - k[None, :]) % n  # (n, K+1)
         base = sample.edges[rel_nw][:, :, :E]
@@ -701,7 +750,7 @@ def solve_free_wake(
         # 1..K of the inner strips are rigid like the sheet; the outermost strip ends on
         # the free tip-vortex marker (added each sweep); row 0 lies on the blade and, like
         # the bound vortex, is seen by the markers only.
-        shed = shed_strengths(strip_circulation(gp, peak), K)  # (n, K+1, E)
+        shed = shed_strengths(strip_circulation(gp, lumped), K)  # (n, K+1, E)
         sh_a, sh_b = shed_segments(near, sample.release[:, None].repeat(K + 1, axis=1))
         sh_rc = np.full(shed.shape, nw.core_radius_chord * sample.chord)
 
