@@ -10,8 +10,10 @@ between ages ``k`` and ``k+1`` is a ring of circulation ``G_r[k, e]`` (m^2/s):
 
 - the strip circulation released at azimuth ``c`` is ``G_e(c) = Gamma_e(c) - L_e(c) +
   Gamma_max(c)``, ``L`` the part of the loading whose lines roll up into the tip vortex
-  (``rotorlab.aero.freewake.wake.lumped_circulation``: the outboard envelope); for a
-  blade single-peaked outboard that is ``Gamma_e`` inboard of the peak and ``Gamma_max``
+  (``rotorlab.aero.freewake.wake.lumped_circulation``, ``FreeWakeSettings.tip_rollup``:
+  by default the loading outboard of the peak and ``Gamma_max`` inboard of it, or the
+  outboard envelope); for the default, and for any
+  blade single-peaked outboard, that is ``Gamma_e`` inboard of the peak and ``Gamma_max``
   from the peak outward (the outboard panels roll up into the tip vortex, so the trailed
   lines there carry nothing and the tip vortex, the lattice's edge ``E``, carries
   ``Gamma_max``);
