@@ -611,7 +611,7 @@ def tip_vortex_panel(gamma_panels, edges_r, radius: float, sign: float = 1.0) ->
 
 
 def lumped_circulation(gamma_panels, edges_r, radius: float, sign: float = 1.0,
-                       rule: str = "envelope") -> np.ndarray:  # fmt: skip
+                       rule: str = "peak") -> np.ndarray:  # fmt: skip
     """Return the part of the bound circulation whose trailed lines the tip vortex takes (n, E).
 
     ``L_e = s max_{e' >= e} s Gamma_e'`` over the outboard half (``r >= R / 2``), the
@@ -627,8 +627,8 @@ def lumped_circulation(gamma_panels, edges_r, radius: float, sign: float = 1.0,
     loading; taking the lines outboard of the larger maximum instead lumped the dip's
     lines in and out of the tip vortex as the two maxima traded places, a jump that kept
     ``low_speed_wake()`` on HART II MN from converging (docs/freewake.md, "The tip
-    vortex's strength").  ``rule = "peak"`` gives that split instead (the lines outboard
-    of the peak; ``FreeWakeSettings.tip_rollup``).
+    vortex's strength").  That is ``rule = "envelope"``; ``rule = "peak"``, the default
+    (``FreeWakeSettings.tip_rollup``), gives the split of the lines outboard of the peak.
     """
     gp = np.asarray(gamma_panels, float)
     if rule == "peak":
@@ -705,7 +705,7 @@ def solve_free_wake(
     g_node = gamma_tip[rel]  # strength at each marker's release
     g_seg = 0.5 * (g_node[:, 1:] + g_node[:, :-1])  # (n, J + F)
 
-    # Near wake: trailed lines at the edges inboard of the peak, rigid.
+    # Near wake: the trailed lines the tip vortex does not take (lumped), rigid.
     nw = st.near_wake
     if nw is not None:
         K = max(round(math.radians(nw.age_deg) / d), 1)
