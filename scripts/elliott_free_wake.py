@@ -25,7 +25,8 @@ fitted like the measurement, ``l_0 + x (l_1c cos psi + l_1s sin psi)``
 disk's front (psi 150-240 deg, psi = 0 downstream) and over the others, and differenced
 with the measurement point by point (RMS).  Printed as Markdown.
 
-    python3 scripts/elliott_free_wake.py [--cases 0.15 0.23 0.35]
+    python3 scripts/elliott_free_wake.py [--cases 0.15 0.23 0.35] [--wakes default closed
+                                         low-speed] [--tip-rollup envelope]
 """
 
 from __future__ import annotations
@@ -119,6 +120,9 @@ def main():
     """Print the tables."""
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--cases", nargs="+", default=list(ELLIOTT_CASES), choices=list(ELLIOTT_CASES))
+    p.add_argument("--wakes", nargs="+", default=list(WAKES), choices=list(WAKES))
+    p.add_argument("--tip-rollup", choices=["peak", "envelope"], default="peak",
+                   help="FreeWakeSettings.tip_rollup of every wake (default peak)")
     args = p.parse_args()
     rotor = load_rotor("langley-lv")
     print(f"langley-lv, free-wake trims to the Elliott et al. conditions; {os.cpu_count()} CPUs\n")
@@ -148,7 +152,9 @@ def main():
                   f"| {lam_m[front].mean():.4f} | {lam_m[~front].mean():.4f} | {rms:.4f} | |")  # fmt: skip
         R, rho = rotor.rotor.radius, rotor.atmosphere.air_density
         thrust = ct * rho * math.pi * R**2 * ELLIOTT_TIP_SPEED**2
-        for label, (wake, coupling) in WAKES.items():
+        for label in args.wakes:
+            wake, coupling = WAKES[label]
+            wake = dataclasses.replace(wake, tip_rollup=args.tip_rollup)
             t0 = time.perf_counter()
             try:
                 fw = free_wake_trim(rotor, flight_condition(mu, -alpha),
