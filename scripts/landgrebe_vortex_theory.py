@@ -48,6 +48,7 @@ from rotorlab.aero.freewake.wake import (
     core_radii,
     sample_blade,
     solve_free_wake,
+    tip_vortex_panel,
 )
 from rotorlab.aero.inflow import UniformInflow
 from rotorlab.analyses.freewake import free_wake_trim, low_speed_wake
@@ -96,9 +97,7 @@ def sheet(sample, kind: str, tip_traj, sheet_age: float, speed_factor: float = 1
     """
     gp = sample.gamma_panels.mean(axis=0)
     R = sample.radius
-    centres = 0.5 * (sample.edges_r[1:] + sample.edges_r[:-1])
-    out = np.flatnonzero(centres >= 0.5 * R)
-    peak = int(out[np.argmax(np.abs(gp[out]))])
+    peak = int(tip_vortex_panel(gp[None], sample.edges_r, R, sample.lift_sign)[0])
     g_ext = np.concatenate([[0.0], gp])
     strengths = (g_ext[:-1] - g_ext[1:])[: peak + 1]
     radii = sample.edges_r[: peak + 1]
@@ -219,7 +218,7 @@ def main() -> None:
                    ("coupled trim", sample_blade(fw.trim, wake.azimuths(nb), wake)))  # fmt: skip
         for label, smp in samples:
             gp = smp.gamma_panels.mean(axis=0)
-            e = int(np.argmax(gp))
+            e = int(tip_vortex_panel(gp[None], smp.edges_r, R, smp.lift_sign)[0])
             lines, gs = sheet(smp, "root", traj, 1.0)
             near = smp.edges_r[: e + 1] >= smp.edges_r[e + 1] - 0.1 * R
             spikes.append(f"| {thrust / 1000:g} | {label} | {smp.edges_r[e] / R:.3f}-"

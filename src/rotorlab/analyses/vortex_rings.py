@@ -103,13 +103,11 @@ def helix_speed(traj, age: float, nb: int, gamma: float, core_radius: float, top
     sec. 11.2; ``ln(4 a / delta) = ln(8 a / r_c) - 1/4``).  Uses the free wake's
     segment kernel as a plain integrator.
     """
-    coarse = np.append(np.arange(0.0, top, math.radians(0.5)), top)
+    coarse = _ages(top)
     near = math.radians(5.0)
 
     def points(b, zeta):
-        r, z = traj(zeta)
-        ang = 2 * np.pi * b / nb - zeta
-        return np.stack([r * np.cos(ang), r * np.sin(ang), z], axis=1)
+        return _helix(*traj(zeta), zeta, b, nb)
 
     r0, _ = traj(np.array([age]))
     p = points(0, np.array([age]))
@@ -141,18 +139,26 @@ def trailer_speed(point, trailers, strengths, nb: int, core_radius: float, top: 
     of ``-sum`` of the inboard ones); straight segments of 0.5 deg to ``top``, a
     Vatistas core of ``core_radius``.
     """
-    zeta = np.append(np.arange(0.0, top, math.radians(0.5)), top)
-    p = np.asarray(point, float)[None, :]
-    w = 0.0
-    for traj, g in zip(trailers, strengths, strict=True):
-        r, z = traj(zeta)
-        for b in range(nb):
-            ang = 2 * np.pi * b / nb - zeta
-            h = np.stack([r * np.cos(ang), r * np.sin(ang), z], axis=1)
-            v = induced_velocity(p, h[:-1], h[1:], np.full(zeta.size - 1, float(g)),
-                                 np.full(zeta.size - 1, core_radius))  # fmt: skip
-            w += float(v[0, 2])
-    return w
+    zeta = _ages(top)
+    lines = [(_helix(*traj(zeta), zeta, b, nb), g)
+             for traj, g in zip(trailers, strengths, strict=True) for b in range(nb)]  # fmt: skip
+    start = np.concatenate([h[:-1] for h, _ in lines])
+    end = np.concatenate([h[1:] for h, _ in lines])
+    g = np.concatenate([np.full(zeta.size - 1, float(s)) for _, s in lines])
+    v = induced_velocity(np.asarray(point, float)[None, :], start, end, g,
+                         np.full(g.size, core_radius))  # fmt: skip
+    return float(v[0, 2])
+
+
+def _ages(top: float) -> np.ndarray:
+    """Wake ages (rad) every 0.5 deg from 0 to ``top``, both ends included."""
+    return np.append(np.arange(0.0, top, math.radians(0.5)), top)
+
+
+def _helix(r, z, zeta, b: int, nb: int) -> np.ndarray:
+    """Points (m, (len(zeta), 3)) of blade ``b``'s filament of ages ``zeta`` on ``(r, z)``."""
+    ang = 2 * np.pi * b / nb - zeta
+    return np.stack([r * np.cos(ang), r * np.sin(ang), z], axis=1)
 
 
 def wake_trajectory(solution):

@@ -696,9 +696,8 @@ def solve_free_wake(
     gp = sample.gamma_panels  # (n, E)
     E = gp.shape[1]
     centres = 0.5 * (sample.edges_r[1:] + sample.edges_r[:-1])
-    peak = tip_vortex_panel(gp, sample.edges_r, R, sample.lift_sign)  # (n,)
-    gamma_tip = gp[np.arange(n), peak]
     lumped = lumped_circulation(gp, sample.edges_r, R, sample.lift_sign, st.tip_rollup)
+    gamma_tip = lumped[:, 0]  # the peak's circulation, which the lumped lines net
     ages = (np.arange(J + F) + 0.5) * d
     rc_tip = core_radii(st, sample.chord, Om, ages)
     rel = (np.arange(n)[:, None] - np.arange(J + F + 1)[None, :]) % n
