@@ -281,6 +281,32 @@ def test_floquet_resolves_frequencies_beyond_40_per_rev():
         assert np.abs(ours - f).min() < 0.5, (f, np.sort(ours))
 
 
+def test_each_floquet_mode_lies_on_its_own_modes_branch():
+    # Floquet knows a frequency modulo 1/rev; the branch is the averaged mode's that the
+    # exponent pairs with.  About the free-wake trim at mu = 0.25 with 20 panels, the
+    # psi = 0 Floquet vector of flap 4 resembles the averaged flap 1 more than its own
+    # (MAC 0.51 against 0.39): paired by that MAC alone, flap 4 was put at its alias
+    # 1.38/rev instead of 7.62 and flap 3 at 1.08 instead of 4.92, and flap 4 (-7.9 1/s)
+    # entered the least-damped modes below 6/rev.  Reference: each mode's
+    # constant-coefficient (MBC collective, rotating-frame) frequency, within 0.05/rev.
+    from rotorlab.aero.freewake.wake import FreeWakeSettings, NearWake
+    from rotorlab.analyses.freewake import free_wake_trim
+
+    fw = free_wake_trim(load_rotor("bo105-baseline"),
+                        FlightCondition(advance_ratio=0.25, shaft_tilt_deg=4.0),
+                        WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0),
+                        settings=TrimSettings(harmonics=8),
+                        wake=FreeWakeSettings(near_wake=NearWake(panels=20)))  # fmt: skip
+    fl = stability(fw.trim, "floquet")
+    mb = stability(fw.trim, "mbc")
+    # (torsion 1, at 3.96/rev and -37 1/s, is locked to 4/rev: two real multipliers)
+    for key in [("flap", k) for k in (1, 2, 3, 4)] + [("lag", 1), ("lag", 2)]:
+        ref = next(m.frequency_per_rev for m in mb.modes
+                   if (m.label, m.order, m.mbc) == (*key, "collective"))  # fmt: skip
+        ours = [m.frequency_per_rev for m in fl.modes if (m.label, m.order) == key]
+        assert min(abs(f - ref) for f in ours) < 0.05, (key, ref, ours)
+
+
 def test_floquet_and_mbc_close_in_forward_flight(small_trim):
     # The constant-coefficient approximation drops the N/rev terms of the fixed-frame
     # system: for the well-separated first flap mode the collective-coordinate real part

@@ -312,7 +312,7 @@ def _stability(trim_result, method, settings, dynamic_inflow):
                 period = 2 * np.pi / om
                 phi, steps = settings.integrator.monodromy(A, period, fastest)
                 fl = floquet_from_monodromy(phi, period)
-                entries = _resolve_frequencies(fl, avg, om, Mbar, n)
+                entries = _resolve_by_assignment(fl, avg, om, Mbar, n)
         modes = _modes(entries, om, Mbar, energy_label, "blade")
         if not invariant:
             extra.update(floquet_integrator=settings.integrator.name, floquet_steps_per_rev=steps,
@@ -473,38 +473,6 @@ def _with_dynamic_inflow(state, model_choice, grid, MF, CF, KF, names):
     return w[keep], x[:, keep], kind_all[keep] == 1
 
 
-def _resolve_frequencies(fl, avg, om, Mbar, n):
-    """Pick each exponent's 1/rev branch from the averaged mode it resembles most."""
-    lam = fl.multipliers
-    keep = [
-        k
-        for k in range(lam.size)
-        if lam[k].imag > 1e-12 or (abs(lam[k].imag) <= 1e-12 and lam[k].real != 0)
-    ]
-    # one of each conjugate pair; real multipliers once
-    seen_real = []
-    entries = []
-    avg_vecs = avg.vectors
-    for k in keep:
-        if abs(lam[k].imag) <= 1e-12:
-            if any(abs(lam[k] - r) < 1e-12 for r in seen_real):
-                continue
-            seen_real.append(lam[k])
-        eta = fl.exponents[k]
-        x = fl.vectors[:n, k]
-        if not np.any(np.abs(x) > 0):
-            x = fl.vectors[n:, k]
-        mac = np.abs(avg_vecs.conj().T @ Mbar @ x) ** 2 / (
-            np.real(np.einsum("ik,ij,jk->k", avg_vecs.conj(), Mbar, avg_vecs))
-            * np.real(x.conj() @ Mbar @ x)
-        )
-        j = int(np.argmax(mac))
-        # the 1/rev branch nearest the averaged mode's frequency
-        w = _branch(eta.imag, abs(avg.eigenvalues[j].imag), om)
-        entries.append((complex(eta.real, abs(w)), x))
-    return entries
-
-
 def _floquet_with_lag_states(coefficients, settings, avg, averaged, first, om, n, Mbar):
     """Floquet modes of a blade with lag states, the lag-state roots left out.
 
@@ -574,10 +542,15 @@ def _resolve_by_assignment(fl, avg, om, Mbar, n):
     """Pair the Floquet exponents one to one with the averaged blade modes, resolve branches.
 
     The pairing (optimal assignment) weighs, per revolution, the distance of the real
-    parts, that of the frequencies modulo 1/rev, and ``1 - MAC`` of the modal parts: with
-    lag states the modal part of a mode's Floquet vector can resemble a neighbour's
-    averaged one (MAC 0.46 against 0.0 for the right one on HART II's lag 2), which the
-    exponents themselves tell apart.
+    parts, that of the frequencies modulo 1/rev, and ``1 - MAC`` of the modal parts: the
+    modal part of a strongly periodic mode's Floquet vector (at psi = 0) can resemble a
+    neighbour's averaged one more than its own, which the exponents themselves tell
+    apart.  With lag states: MAC 0.46 against 0.0 for the right one on HART II's lag 2.
+    Without: the Bo105's flap 4 about a free-wake trim at mu = 0.25 (20 panels) has MAC
+    0.51 with the averaged flap 1 and 0.39 with its own, and the largest MAC alone put it
+    at 1.38/rev, its alias, instead of 7.62/rev (and flap 3 at 1.08 instead of 4.92), so
+    that it entered the least-damped modes below 6/rev
+    (``tests/verification/test_stability.py``).
     """
     lam = fl.multipliers
     picked, seen_real = [], []
