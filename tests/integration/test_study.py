@@ -33,6 +33,8 @@ def test_bundled_studies_load():
          'seed_claims = "yes"\n', "seed_claims"),
         ('name = "x"\nkind = "hover-morphing"\nrotors = ["a"]\nhover_thrust = 1.0\n'
          'aero = "vortex-lattice"\n', "aero"),
+        ('name = "x"\nkind = "hover-morphing"\nrotors = ["a"]\nhover_thrust = 1.0\n'
+         "[numerics]\nwake_panels = 1\n", "wake_panels"),
     ],
 )  # fmt: skip
 def test_bad_study_files_name_the_field(tmp_path, text, field):
@@ -40,6 +42,30 @@ def test_bad_study_files_name_the_field(tmp_path, text, field):
     path.write_text(text)
     with pytest.raises(DefinitionError, match=field):
         load_study(path)
+
+
+def test_a_studys_wake_panels_reach_its_free_wake_trim(monkeypatch):
+    """``numerics.wake_panels`` is the coupled trim's ``NearWake.panels``."""
+    import rotorlab.analyses.freewake as fw_module
+    from rotorlab.analyses.study import forward_flight_cases
+    from rotorlab.definition import load_rotor
+    from rotorlab.definition.flight import FlightCondition, WindTunnelTrim
+    from rotorlab.definition.study import Numerics
+    from rotorlab.errors import ConvergenceError
+
+    seen = []
+
+    def capture(rotor, flight, target, wake=None, **kwargs):
+        seen.append(wake.near_wake.panels)
+        raise ConvergenceError("captured", [], None)
+
+    monkeypatch.setattr(fw_module, "free_wake_trim", capture)
+    cases = forward_flight_cases(
+        load_rotor("bo105-baseline"), FlightCondition(advance_ratio=0.25, shaft_tilt_deg=4.0),
+        WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0), ["free-wake"],
+        Numerics(harmonics=4, wake_panels=20).model_dump(), None, 0.0,
+    )  # fmt: skip
+    assert seen == [20] and cases[-1]["status"] == "failed"
 
 
 def test_study_writes_every_output_with_units(smoke_study):

@@ -237,6 +237,19 @@ def test_free_wake_trim_with_the_closed_wake_cli(capsys):
     assert near == {"panels": 10, "age_deg": 30.0, "shed": True, "root_vortex": True}
 
 
+def test_free_wake_panels_from_the_cli(capsys):
+    """``--wake-panels``: the panels of the wake that trimmed, in its JSON; out of range: exit 2."""
+    args = ["trim", "bo105-baseline", "--mu", "0.25", "--shaft-deg", "4", "--thrust", "25000",
+            "--harmonics", "4", "--n-flap", "3", "--n-lag", "3", "--n-torsion", "2",
+            "--inflow", "free-wake", "--wake-panels", "20", "--json"]  # fmt: skip
+    assert main(args) == 0
+    near = json.loads(capsys.readouterr().out)["free_wake"]["wake"]["near_wake"]
+    assert near["panels"] == 20
+    with pytest.raises(SystemExit) as exc:
+        main([*args[:-2], "81", "--json"])
+    assert exc.value.code == 2 and "--wake-panels" in capsys.readouterr().err
+
+
 def test_articulated_example_trims_and_is_stable_from_the_cli(capsys):
     # The bundled articulated rotor (separate hinges, lag damper, pitch link, delta3):
     # trimmed in forward flight, then its stability in hover (Floquet) and at mu = 0.2

@@ -140,7 +140,8 @@ def low_speed_wake(
     ``wake`` and ``coupling`` (defaults if omitted) with: the closed wake
     (``NearWake(shed=True, root_vortex=True)``) with its inboard sheet kept over 720 deg,
     so that neither the sheet's cut nor the ends of its lines feed the tip circulation
-    back into the inflow of the whole disk; 20 panels of panel-mean circulation
+    back into the inflow of the whole disk; at least 20 panels (more if ``wake`` has more)
+    of panel-mean circulation
     (``FreeWakeSettings.panel_circulation``), which carry the blade's lift; the lifting
     line's own young wake seen at its panels (``FreeWakeSettings.own_wake_at_panels``),
     so that the tip keeps its lifting-line relief; the tip vortex's own local induction
@@ -162,7 +163,8 @@ def low_speed_wake(
             f"low_speed_wake: FreeWakeSettings.free_turns = {wake.free_turns:g}: must be >= 2 "
             "(the closed wake's 720 deg sheet needs a longer tip vortex to roll up beside)"
         )
-    near = dataclasses.replace(wake.near_wake or NearWake(), panels=20, age_deg=720.0,
+    near = wake.near_wake or NearWake()
+    near = dataclasses.replace(near, panels=max(near.panels, 20), age_deg=720.0,
                                shed=True, root_vortex=True)  # fmt: skip
     return (
         dataclasses.replace(wake, near_wake=near, own_wake_at_panels=True,

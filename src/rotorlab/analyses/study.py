@@ -167,7 +167,7 @@ def forward_flight_cases(rotor, flight, target, inflows, numerics, stability_opt
     ``aero`` the section model's name (``rotorlab.model.aero_settings``), recorded in each
     case where it is not the default quasi-steady one.
     """
-    from ..aero.freewake.wake import FreeWakeSettings
+    from ..aero.freewake.wake import FreeWakeSettings, NearWake
     from ..model import aero_settings
     from .freewake import coupled_settings, free_wake_trim
     from .stability import stability
@@ -225,7 +225,8 @@ def forward_flight_cases(rotor, flight, target, inflows, numerics, stability_opt
     if "free-wake" in inflows:
         _say(f"{label}: free-wake trim (wake -> inflow -> re-trim) ...", t0)
         wake, coupling = coupled_settings(flight.advance_ratio, FreeWakeSettings(
-            azimuth_step_deg=num["wake_step_deg"], free_turns=num["wake_turns"]))  # fmt: skip
+            azimuth_step_deg=num["wake_step_deg"], free_turns=num["wake_turns"],
+            near_wake=NearWake(panels=num["wake_panels"])))  # fmt: skip
         t = time.perf_counter()
         try:
             fw = free_wake_trim(rotor, flight, target, settings=settings, wake=wake,

@@ -126,6 +126,16 @@ def add_response_options(p) -> None:
         "to 4 R from the rotor)",
     )
     p.add_argument(
+        "--wake-panels",
+        type=t.int_range(2, t.MAX_WAKE_PANELS),
+        default=10,
+        metavar="N",
+        help="free wake: spanwise panels of the bound circulation, whose edges trail the "
+        "inboard sheet's lines (default 10; --low-speed-wake takes at least 20); the seed "
+        "cases' 4/rev hub loads change by up to 19 %% from 10 to 20 panels "
+        "(docs/freewake.md, 'Discretization of the seed cases')",
+    )
+    p.add_argument(
         "--closed-wake",
         action="store_true",
         help="free wake: close its vorticity, a root vortex from the root cutout and shed "

@@ -21,6 +21,9 @@ MAX_OPTIMIZER_EVALUATIONS = 1000
 # are refused (a study file's numerics have the same step bound and turns <= 10).
 MIN_WAKE_STEP_DEG = 2.5
 MAX_WAKE_TURNS = 10.0
+# Spanwise panels of the free wake's bound circulation (NearWake.panels); the blade has
+# about 100 airload nodes, which finer panels would not resolve.
+MAX_WAKE_PANELS = 80
 
 
 def number(text: str) -> float:

@@ -75,11 +75,15 @@ class Numerics(DefinitionModel):
         Free-wake azimuth step (deg).
     wake_turns : float
         Free-wake length (revolutions).
+    wake_panels : int
+        Free-wake spanwise panels of the bound circulation (``NearWake.panels``; the
+        low-speed wake below mu = 0.1 takes at least 20).
     """
 
     harmonics: Annotated[int, Field(ge=1, le=24)] = 8
     wake_step_deg: Annotated[float, Field(ge=2.5, le=30, allow_inf_nan=False), NotTiny] = 10.0
     wake_turns: Annotated[float, Field(gt=0, le=10, allow_inf_nan=False), NotTiny] = 2.0
+    wake_panels: Annotated[int, Field(ge=2, le=80)] = 10
 
 
 class ValidationOptions(DefinitionModel):
