@@ -256,9 +256,10 @@ class FreeWakeSettings:
         outboard envelope, which keeps the dip of a loading with two maxima in the sheet
         and is continuous where the maxima trade places (the default jumps there; with
         ``"envelope"`` ``low_speed_wake()`` converges on HART II MN, which it does not
-        otherwise).  The same for a blade single-peaked outboard; not the default yet
-        because it moves the mu = 0.25 trims' 4/rev hub loads by up to 10 % (the study
-        regression channels), which the documents were measured without.
+        otherwise).  The same for a blade single-peaked outboard; not the default
+        because it moves the mu = 0.25 trims' 4/rev hub loads by up to 9 %, which the
+        documents were measured without (docs/freewake.md, "Discretization of the seed
+        cases": less than the panel count and the azimuth step move them).
     kernel : {"auto", "cpu", "gpu"}
         Biot-Savart kernel: ``"auto"`` uses the GPU kernel for calls of at least 1e6
         interactions when a CUDA GPU is present (``rotorlab.aero.freewake.gpu``), the

@@ -1,0 +1,204 @@
+"""How far the seed cases' free-wake results are converged in the wake's discretization.
+
+For docs/freewake.md ("Discretization of the seed cases").  The coupled free-wake trim
+of the bundled study ``seed-forward-flight`` (T = 25 kN, hub moments 10 N m, 8
+harmonics; mu = 0.15 at shaft 2 deg and mu = 0.25 at shaft 4 deg) with the default wake
+(10 deg steps, 2 free turns, 10 panels taking their centre's circulation), and with one
+change a row: the spanwise panels (20, 40), their circulation the panel's mean instead of
+its centre's (``panel_circulation="mean"``), the azimuth step (5 deg), the free turns (4)
+and the roll-up split (``tip_rollup="envelope"``).  Printed, as Markdown per case: the
+coupling's passes, the controls, the 4/rev hub loads (amplitudes, hub frame), the tip
+vortex's circulation (mean and largest over the release azimuths), the loads' change from the default row (with ``--grid``, the first row), the three least damped
+Floquet modes below 6/rev about the trim (inflow frozen) and the wall time.
+
+The spread over rows that refine the same quantity (panels 10 -> 20 -> 40, step 10 -> 5)
+is the discretization error of the default; it is compared with the coupling's own
+spread at mu = 0.15 (about 1 % in the 4/rev loads, docs/freewake.md "Cost").
+
+    python3 scripts/freewake_discretization.py [--rotor NAME] [--mu 0.15 0.25] [--json FILE]
+                                               [--grid [--steps 10 5 2.5] [--panels 10 20 40 80]]
+    python3 scripts/freewake_discretization.py --ratios BASELINE.json SMART.json
+
+``--ratios`` reads two runs' ``--json`` files and prints, row by row, the seed claims'
+quantities (``rotorlab.analyses.claims``): smart over baseline of the 4/rev in-plane hub
+force ``hypot(Fx, Fy)``, the out-of-plane force ``Fz`` and the in-plane hub moment
+``hypot(Mx, My)``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import math
+import os
+import time
+
+from rotorlab.aero.freewake.wake import FreeWakeSettings, NearWake
+from rotorlab.analyses.freewake import free_wake_trim
+from rotorlab.analyses.stability import stability
+from rotorlab.analyses.trim import TrimSettings
+from rotorlab.definition import load_rotor
+from rotorlab.definition.study import load_study
+from rotorlab.errors import ConvergenceError
+
+LOADS = ("Fx", "Fy", "Fz", "Mx", "My")
+
+
+def variants(base: FreeWakeSettings):
+    """(label, settings) of the rows: the default, then one change each."""
+    nw = base.near_wake or NearWake()
+    return [
+        ("default (10 panels, centre, 10 deg, 2 turns, peak)", base),
+        ("20 panels", dataclasses.replace(base, near_wake=dataclasses.replace(nw, panels=20))),
+        ("40 panels", dataclasses.replace(base, near_wake=dataclasses.replace(nw, panels=40))),
+        ("panel means", dataclasses.replace(base, panel_circulation="mean")),
+        ("20 panels, panel means",
+         dataclasses.replace(base, panel_circulation="mean",
+                             near_wake=dataclasses.replace(nw, panels=20))),
+        ("azimuth step 5 deg", dataclasses.replace(base, azimuth_step_deg=5.0)),
+        ("4 free turns", dataclasses.replace(base, free_turns=4.0)),
+        ("envelope roll-up", dataclasses.replace(base, tip_rollup="envelope")),
+    ]  # fmt: skip
+
+
+def grid(base: FreeWakeSettings, steps, panels):
+    """(label, settings) of a refinement grid: every azimuth step with every panel count."""
+    nw = base.near_wake or NearWake()
+    return [
+        (f"{st:g} deg, {pn} panels",
+         dataclasses.replace(base, azimuth_step_deg=st,
+                             near_wake=dataclasses.replace(nw, panels=pn)))
+        for st in steps
+        for pn in panels
+    ]  # fmt: skip
+
+
+def ratios(baseline: str, smart: str) -> None:
+    """Print smart / baseline of the claims' 4/rev quantities, a row per wake, a column per mu."""
+    runs = [json.load(open(f))["rows"] for f in (baseline, smart)]
+    by = [{(r["mu"], r["wake"]): r.get("nbrev_4") for r in rows} for rows in runs]
+    mus = sorted({r["mu"] for r in runs[0]})
+    wakes = list(dict.fromkeys(r["wake"] for r in runs[0]))
+
+    def three(x):  # in-plane force, out-of-plane force, in-plane moment
+        return math.hypot(x["Fx"], x["Fy"]), x["Fz"], math.hypot(x["Mx"], x["My"])
+
+    print("| wake | " + " | ".join(f"mu = {m:g}: in-plane force, out-of-plane force, "
+                                    "in-plane moment" for m in mus) + " |")  # fmt: skip
+    print("|---|" + "---|" * len(mus))
+    for w in wakes:
+        cells = []
+        for m in mus:
+            b, s = by[0].get((m, w)), by[1].get((m, w))
+            cells.append("" if b is None or s is None else ", ".join(
+                f"{v / u:.2f}" for u, v in zip(three(b), three(s), strict=True)))  # fmt: skip
+        print(f"| {w} | " + " | ".join(cells) + " |")
+
+
+def main() -> None:
+    """Run the rows and print the tables."""
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument(
+        "--rotor", default="bo105-baseline", help="bundled rotor (default bo105-baseline)"
+    )
+    p.add_argument("--mu", type=float, nargs="+", default=[0.15, 0.25],
+                   help="advance ratios of the seed study to run (0.15 and/or 0.25)")  # fmt: skip
+    p.add_argument("--json", metavar="FILE", help="write every row as JSON")
+    p.add_argument(
+        "--grid",
+        action="store_true",
+        help="instead of one change a row, refine the azimuth step (--steps) and "
+        "the panels (--panels) together, every pair",
+    )
+    p.add_argument(
+        "--steps",
+        type=float,
+        nargs="+",
+        default=[10.0, 5.0, 2.5],
+        help="azimuth steps of --grid, deg (default 10 5 2.5)",
+    )
+    p.add_argument(
+        "--panels",
+        type=int,
+        nargs="+",
+        default=[10, 20, 40, 80],
+        help="panel counts of --grid (default 10 20 40 80)",
+    )
+    p.add_argument(
+        "--ratios",
+        nargs=2,
+        metavar=("BASELINE", "SMART"),
+        help="print smart / baseline of two runs' --json files and stop",
+    )
+    a = p.parse_args()
+    if a.ratios:
+        ratios(*a.ratios)
+        return
+    study, _ = load_study("seed-forward-flight")
+    num = study.numerics
+    rotor = load_rotor(a.rotor)
+    base = FreeWakeSettings(azimuth_step_deg=num.wake_step_deg, free_turns=num.wake_turns)
+    out = []
+    print(f"{os.cpu_count()} CPUs; {a.rotor}; T = {study.target.thrust / 1e3:g} kN, "
+          f"hub moments {study.target.roll_moment:g} N m, {num.harmonics} harmonics")  # fmt: skip
+    for flight in study.flights:
+        if not any(abs(flight.advance_ratio - m) < 1e-9 for m in a.mu):
+            continue
+        print(f"\n#### mu = {flight.advance_ratio:g}, shaft {flight.shaft_tilt_deg:g} deg\n")
+        print(
+            "| wake | coupling | theta_0, theta_1c, theta_1s (deg) | 4/rev "
+            + ", ".join(LOADS)
+            + f" (N, N m) | tip vortex Gamma mean, max (m^2/s) | change from the {'first' if a.grid else 'default'} row, % "
+            "| least damped three below 6/rev (Floquet, inflow frozen), 1/s | wall s |"
+        )
+        print("|---|---|---|---|---|---|---|---|")
+        ref = None
+        rows = grid(base, a.steps, a.panels) if a.grid else variants(base)
+        for label, wake in rows:
+            t0 = time.perf_counter()
+            try:
+                fw = free_wake_trim(rotor, flight, study.target,
+                                    settings=TrimSettings(harmonics=num.harmonics), wake=wake)  # fmt: skip
+            except ConvergenceError as exc:
+                wall = time.perf_counter() - t0
+                print(f"| {label} | {str(exc).split(' (residual')[0]} | | | | | | {wall:.1f} |")
+                out.append({"mu": flight.advance_ratio, "wake": label, "error": str(exc)})
+                continue
+            wall = time.perf_counter() - t0
+            c = fw.trim.controls
+            ctl = [math.degrees(c[k]) for k in ("theta0", "theta1c", "theta1s")]
+            amp = fw.trim.hub.amplitude(4)[[0, 1, 2, 3, 4]]
+            if ref is None:
+                ref = amp
+            change = 100 * (amp - ref) / ref
+            g = fw.wake.gamma_tip
+            fl = stability(fw.trim, "floquet")
+            low = [m for m in fl.modes if m.frequency_per_rev < 6.0][:3]
+            modes = ", ".join(f"{m.label} {m.order} {m.real_part_per_s:.3f}" for m in low)
+            print(
+                f"| {label} | converged in {len(fw.history)} passes | "
+                + ", ".join(f"{v:.3f}" for v in ctl)
+                + " | "
+                + ", ".join(f"{v:.0f}" for v in amp)
+                + f" | {g.mean():.2f}, {g.max():.2f} | "
+                + ", ".join(f"{v:+.1f}" for v in change)
+                + f" | {modes} | {wall:.1f} |",
+                flush=True,
+            )
+            out.append({"mu": flight.advance_ratio, "wake": label, "passes": len(fw.history),
+                        "controls_deg": ctl, "nbrev_4": dict(zip(LOADS, map(float, amp), strict=True)),
+                        "change_percent": dict(zip(LOADS, map(float, change), strict=True)),
+                        "gamma_tip_mean": float(g.mean()), "gamma_tip_max": float(g.max()),
+                        "least_damped": [{"mode": f"{m.label} {m.order}",
+                                          "real_part_per_s": m.real_part_per_s,
+                                          "frequency_per_rev": m.frequency_per_rev}
+                                         for m in low],
+                        "wall_s": wall})  # fmt: skip
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({"rotor": a.rotor, "rows": out}, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
