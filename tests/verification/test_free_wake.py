@@ -427,3 +427,27 @@ def test_prescribed_early_descent_holds_the_young_vortex_and_frees_the_rest(hove
     assert abs(z_next - k1 * R * (young + 1) * 2 * np.pi / n) > st.tol * R
     depth = free.geometry[0, -1, 2] - free.geometry[0, 0, 2]
     assert abs(sol.geometry[0, -1, 2] - free.geometry[0, -1, 2]) < 0.01 * abs(depth)
+
+
+@pytest.mark.slow  # about 60 s: a 2.5 deg wake of 40 panels
+def test_the_seed_case_loads_converge_in_the_azimuth_step():
+    """Halving the wake's step from 5 to 2.5 deg moves the 4/rev hub loads by < 3 %.
+
+    A discretization's consistency: bo105-baseline at mu = 0.25 (the seed case, shaft
+    4 deg), 40 panels, where the step has converged (docs/freewake.md, "Discretization of
+    the seed cases": 1.6-2.0 % measured); the default 10 deg moves them by up to 18 %
+    (the out-of-plane force), and the panel count is not converged by 80.
+    """
+    rotor = load_rotor("bo105-baseline")
+    flight = flight_condition(0.25, 4.0)
+    target = WindTunnelTrim(thrust=25000.0, roll_moment=10.0, pitch_moment=10.0)
+    amp = {}
+    for step in (10.0, 5.0, 2.5):
+        wake = FreeWakeSettings(azimuth_step_deg=step, near_wake=NearWake(panels=40))
+        fw = free_wake_trim(rotor, flight, target, settings=TrimSettings(harmonics=8), wake=wake)
+        amp[step] = fw.trim.hub.amplitude(4)[:5]
+    fine = np.abs(amp[5.0] / amp[2.5] - 1)
+    coarse = np.abs(amp[10.0] / amp[2.5] - 1)
+    assert fine.max() < 0.03, fine
+    # and the refinement is what converges: the coarse step is farther off
+    assert coarse.max() > 2 * fine.max(), (coarse, fine)

@@ -9,8 +9,9 @@ frozen, as in the seed) with the same exact linearization the harmonic balance u
 - multiblade coordinates: the rotor's fixed-frame system, averaged over azimuth
   (the constant-coefficient approximation), and one eigenanalysis.
 
-Frequencies of Floquet exponents are known only modulo 1/rev; each is resolved by the
-constant-coefficient (azimuth-averaged) blade mode whose eigenvector it resembles most.
+Frequencies of Floquet exponents are known only modulo 1/rev; each is put on the branch
+of the constant-coefficient (azimuth-averaged) blade mode it is paired with, one to one,
+by real part, frequency modulo 1/rev and eigenvector (:func:`_resolve_by_assignment`).
 Labels ("lag 1", "torsion 1", ...) are those of the in-vacuo rotating mode (at the
 trimmed collective) with the largest modal assurance criterion, so an aeroelastic mode
 is named after the structural mode it grows from.
@@ -480,7 +481,8 @@ def _floquet_with_lag_states(coefficients, settings, avg, averaged, first, om, n
     the lag equations are made fast (their rates' columns of ``C`` scaled down,
     :func:`rotorlab.solvers.eigen.track_first_order_roots`: there they are the smallest
     multipliers, about 0); the others are the blade's, each exponent on the 1/rev branch of
-    the averaged mode (``avg``, lag roots flagged) it resembles most.  Along the path
+    the averaged mode (``avg``, lag roots flagged) it is paired with
+    (:func:`_resolve_by_assignment`).  Along the path
     (factors below 1) the monodromies are products of midpoint exponentials, which no
     stiffness upsets; the last one is the integrator's.  The path starts
     where the slowest lag root, scaled as ``1/factor``, decays 25 e-folds per revolution
