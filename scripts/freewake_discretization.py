@@ -18,11 +18,16 @@ spread at mu = 0.15 (about 1 % in the 4/rev loads, docs/freewake.md "Cost").
     python3 scripts/freewake_discretization.py [--rotor NAME] [--mu 0.15 0.25] [--json FILE]
                                                [--grid [--steps 10 5 2.5] [--panels 10 20 40 80]]
     python3 scripts/freewake_discretization.py --ratios BASELINE.json SMART.json
+    python3 scripts/freewake_discretization.py --hart2 [--steps ...] [--panels ...]
 
 ``--ratios`` reads two runs' ``--json`` files and prints, row by row, the seed claims'
 quantities (``rotorlab.analyses.claims``): smart over baseline of the 4/rev in-plane hub
 force ``hypot(Fx, Fy)``, the out-of-plane force ``Fz`` and the in-plane hub moment
-``hypot(Mx, My)``.
+``hypot(Mx, My)``.  ``--hart2`` runs the HART II studies (BL, MN, MV: their trims and
+numerics) on the ``--steps`` x ``--panels`` grid instead and prints each one's
+comparison with the measurement: the section normal force ``C_n M^2`` at 0.87 R (mean
+and RMS difference to 10/rev, the 3/rev amplitude) and the PIV tip-vortex centres'
+vertical miss (``rotorlab.analyses.validation``).
 """
 
 from __future__ import annotations
@@ -96,6 +101,45 @@ def ratios(baseline: str, smart: str) -> None:
         print(f"| {w} | " + " | ".join(cells) + " |")
 
 
+def hart2(steps, panels, cases=("bl", "mn", "mv")) -> list:
+    """Print the HART II comparisons of each case with the free wake on a step x panel grid."""
+    from rotorlab.analyses.validation import hart2_comparison, hart2_vortex_comparison
+
+    print("| case | wake | coupling | C_n M^2 mean difference | C_n M^2 RMS difference (to 10/rev) "
+          "| C_n M^2 3/rev amplitude, computed (measured) | vortex dz mean, RMS (m) | wall s |")
+    print("|---|---|---|---|---|---|---|---|")
+    out = []
+    for case in cases:
+        study, _ = load_study(f"hart2-{case}")
+        num = study.numerics
+        rotor = load_rotor(study.rotors[0])
+        base = FreeWakeSettings(azimuth_step_deg=num.wake_step_deg, free_turns=num.wake_turns)
+        for label, wake in grid(base, steps, panels):
+            t0 = time.perf_counter()
+            try:
+                fw = free_wake_trim(rotor, study.flights[0], study.target,
+                                    settings=TrimSettings(harmonics=num.harmonics), wake=wake)  # fmt: skip
+            except ConvergenceError as exc:
+                print(f"| {case.upper()} | {label} | {str(exc).split(' (residual')[0]} "
+                      f"| | | | | {time.perf_counter() - t0:.1f} |")  # fmt: skip
+                continue
+            wall = time.perf_counter() - t0
+            cn = hart2_comparison(fw.trim, case.upper())["comparisons"]["cn_m2"]
+            vx = hart2_vortex_comparison(fw.wake, case.upper())["all"]
+            a3 = (cn["computed"]["amplitude"][2], cn["measured"]["amplitude"][2])
+            print(f"| {case.upper()} | {label} | converged in {len(fw.history)} passes "
+                  f"| {cn['mean_difference']:+.4f} | {cn['rms_difference']:.4f} "
+                  f"| {a3[0]:.4f} ({a3[1]:.4f}) | {vx['mean_dz_m']:+.3f}, {vx['rms_dz_m']:.3f} "
+                  f"| {wall:.1f} |", flush=True)  # fmt: skip
+            out.append({"case": case.upper(), "wake": label, "passes": len(fw.history),
+                        "cn_mean_difference": cn["mean_difference"],
+                        "cn_rms_difference": cn["rms_difference"],
+                        "cn_3rev_computed": a3[0], "cn_3rev_measured": a3[1],
+                        "vortex_mean_dz_m": vx["mean_dz_m"], "vortex_rms_dz_m": vx["rms_dz_m"],
+                        "wall_s": wall})  # fmt: skip
+    return out
+
+
 def main() -> None:
     """Run the rows and print the tables."""
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -131,9 +175,19 @@ def main() -> None:
         metavar=("BASELINE", "SMART"),
         help="print smart / baseline of two runs' --json files and stop",
     )
+    p.add_argument("--hart2", action="store_true",
+                   help="instead of the seed cases, the HART II studies (BL, MN, MV) with the "
+                   "free wake on the --steps x --panels grid, against the measured airloads "
+                   "at 0.87 R and PIV vortex centres")
     a = p.parse_args()
     if a.ratios:
         ratios(*a.ratios)
+        return
+    if a.hart2:
+        rows = hart2(a.steps, a.panels)
+        if a.json:
+            with open(a.json, "w") as f:
+                json.dump({"hart2": rows}, f, indent=1)
         return
     study, _ = load_study("seed-forward-flight")
     num = study.numerics
