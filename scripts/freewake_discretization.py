@@ -11,9 +11,10 @@ coupling's passes, the controls, the 4/rev hub loads (amplitudes, hub frame), th
 vortex's circulation (mean and largest over the release azimuths), the loads' change from the default row (with ``--grid``, the first row), the three least damped
 Floquet modes below 6/rev about the trim (inflow frozen) and the wall time.
 
-The spread over rows that refine the same quantity (panels 10 -> 20 -> 40, step 10 -> 5)
-is the discretization error of the default; it is compared with the coupling's own
-spread at mu = 0.15 (about 1 % in the 4/rev loads, docs/freewake.md "Cost").
+The change over rows that refine the same quantity (panels 10 -> 20 -> 40 -> 80, step
+10 -> 5 -> 2.5) shows how far the default is from a refined wake, not an error bound
+(the panels do not converge by 80); it is compared with the coupling's own spread at
+mu = 0.15 (about 1 % in the 4/rev loads, docs/freewake.md "Cost").
 
     python3 scripts/freewake_discretization.py [--rotor NAME] [--mu 0.15 0.25] [--json FILE]
                                                [--grid [--steps 10 5 2.5] [--panels 10 20 40 80]]
@@ -54,7 +55,8 @@ def variants(base: FreeWakeSettings):
     """(label, settings) of the rows: the default, then one change each."""
     nw = base.near_wake or NearWake()
     return [
-        ("default (10 panels, centre, 10 deg, 2 turns, peak)", base),
+        (f"default ({nw.panels} panels, centre, {base.azimuth_step_deg:g} deg, "
+         f"{base.free_turns:g} turns, peak)", base),
         ("20 panels", dataclasses.replace(base, near_wake=dataclasses.replace(nw, panels=20))),
         ("40 panels", dataclasses.replace(base, near_wake=dataclasses.replace(nw, panels=40))),
         ("panel means", dataclasses.replace(base, panel_circulation="mean")),
@@ -113,7 +115,8 @@ def hart2(steps, panels, cases=("bl", "mn", "mv")) -> list:
         study, _ = load_study(f"hart2-{case}")
         num = study.numerics
         rotor = load_rotor(study.rotors[0])
-        base = FreeWakeSettings(azimuth_step_deg=num.wake_step_deg, free_turns=num.wake_turns)
+        base = FreeWakeSettings(azimuth_step_deg=num.wake_step_deg, free_turns=num.wake_turns,
+                                near_wake=NearWake(panels=num.wake_panels))  # fmt: skip
         for label, wake in grid(base, steps, panels):
             t0 = time.perf_counter()
             try:
@@ -192,7 +195,8 @@ def main() -> None:
     study, _ = load_study("seed-forward-flight")
     num = study.numerics
     rotor = load_rotor(a.rotor)
-    base = FreeWakeSettings(azimuth_step_deg=num.wake_step_deg, free_turns=num.wake_turns)
+    base = FreeWakeSettings(azimuth_step_deg=num.wake_step_deg, free_turns=num.wake_turns,
+                            near_wake=NearWake(panels=num.wake_panels))  # fmt: skip
     out = []
     print(f"{os.cpu_count()} CPUs; {a.rotor}; T = {study.target.thrust / 1e3:g} kN, "
           f"hub moments {study.target.roll_moment:g} N m, {num.harmonics} harmonics")  # fmt: skip
@@ -203,7 +207,7 @@ def main() -> None:
         print(
             "| wake | coupling | theta_0, theta_1c, theta_1s (deg) | 4/rev "
             + ", ".join(LOADS)
-            + f" (N, N m) | tip vortex Gamma mean, max (m^2/s) | change from the {'first' if a.grid else 'default'} row, % "
+            + f" (N, N m) | tip vortex Gamma mean, max (m^2/s) | change from the {'first converged' if a.grid else 'default'} row, % "
             "| least damped three below 6/rev (Floquet, inflow frozen), 1/s | wall s |"
         )
         print("|---|---|---|---|---|---|---|---|")
