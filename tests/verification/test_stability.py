@@ -307,6 +307,25 @@ def test_each_floquet_mode_lies_on_its_own_modes_branch():
         assert min(abs(f - ref) for f in ours) < 0.05, (key, ref, ours)
 
 
+def test_a_pair_locked_to_a_harmonic_keeps_its_modes_branch_and_name():
+    # bo105-smart at mu = 0.5 (shaft 9 deg, 15 kN): lag 2 locks to 3.5/rev (two real
+    # multipliers, -1.12 and -1.20 1/s), and torsion 1 to 4/rev.  The pairing's leftover
+    # exponent took the largest MAC's branch, 2.5/rev, and with two modes more than
+    # structural ones every name could be given twice, so torsion 1 was named flap 3.
+    # Reference: the MBC collective lag 2 at 3.50/rev; torsion 1 by its damping (-37 1/s,
+    # a torsion mode's, the flap modes' are -9 to -12).
+    tr = trim(load_rotor("bo105-smart"), FlightCondition(advance_ratio=0.5, shaft_tilt_deg=9.0),
+              WindTunnelTrim(thrust=15000.0, roll_moment=10.0, pitch_moment=10.0),
+              settings=TrimSettings(harmonics=8))  # fmt: skip
+    fl = stability(tr, "floquet")
+    mb = stability(tr, "mbc")
+    lag2 = next(m for m in mb.modes if (m.label, m.order, m.mbc) == ("lag", 2, "collective"))
+    pair = sorted(fl.modes, key=lambda m: abs(m.real_part_per_s - lag2.real_part_per_s))[:2]
+    assert all(abs(m.frequency_per_rev - lag2.frequency_per_rev) < 0.01 for m in pair), pair
+    torsion = [m for m in fl.modes if (m.label, m.order) == ("torsion", 1)]
+    assert torsion and all(m.real_part_per_s < -30 for m in torsion), torsion
+
+
 def test_floquet_and_mbc_close_in_forward_flight(small_trim):
     # The constant-coefficient approximation drops the N/rev terms of the fixed-frame
     # system: for the well-separated first flap mode the collective-coordinate real part

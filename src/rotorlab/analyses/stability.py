@@ -270,7 +270,9 @@ def _stability(trim_result, method, settings, dynamic_inflow):
         mac = np.abs(vac_vecs.conj().T @ mass @ X) ** 2 / (
             vac_norm[:, None] * np.real(np.einsum("ik,ij,jk->k", X.conj(), mass, X))[None, :]
         )
-        reps = -(-X.shape[1] // mac.shape[0])  # cyclic groups hold two modes per blade mode
+        # Cyclic groups hold two modes per blade mode; modes beyond whole multiples (a
+        # pair locked to a harmonic: two real multipliers) take their best match below.
+        reps = max(1, X.shape[1] // mac.shape[0])
         rows, cols = linear_sum_assignment(-np.tile(mac, (reps, 1)))
         out = [None] * X.shape[1]
         for r, c in zip(rows, cols, strict=True):
@@ -581,7 +583,7 @@ def _resolve_by_assignment(fl, avg, om, Mbar, n):
     partner = dict(zip(cols, rows, strict=True))
     entries = []
     for i, k in enumerate(picked):
-        j = partner.get(i, int(np.argmax(mac[:, i])))
+        j = partner.get(i, int(np.argmin(cost[:, i])))
         entries.append((complex(eta[i].real, abs(_branch(eta[i].imag, target[j], om))),
                         fl.vectors[:n, k]))  # fmt: skip
     return entries
