@@ -20,6 +20,7 @@ mu = 0.15 (about 1 % in the 4/rev loads, docs/freewake.md "Cost").
                                                [--grid [--steps 10 5 2.5] [--panels 10 20 40 80]]
     python3 scripts/freewake_discretization.py --ratios BASELINE.json SMART.json
     python3 scripts/freewake_discretization.py --hart2 [--steps ...] [--panels ...]
+    python3 scripts/freewake_discretization.py --grid --own-wake [--steps ...] [--panels ...]
 
 ``--ratios`` reads two runs' ``--json`` files and prints, row by row, the seed claims'
 quantities (``rotorlab.analyses.claims``): smart over baseline of the 4/rev in-plane hub
@@ -28,7 +29,9 @@ force ``hypot(Fx, Fy)``, the out-of-plane force ``Fz`` and the in-plane hub mome
 numerics) on the ``--steps`` x ``--panels`` grid instead and prints each one's
 comparison with the measurement: the section normal force ``C_n M^2`` at 0.87 R (mean
 and RMS difference to 10/rev, the 3/rev amplitude) and the PIV tip-vortex centres'
-vertical miss (``rotorlab.analyses.validation``).
+vertical miss (``rotorlab.analyses.validation``).  ``--own-wake`` gives every row two of
+``low_speed_wake()``'s lifting-line fixes: the blade's own young wake seen at its panels
+and panel-mean circulation.
 """
 
 from __future__ import annotations
@@ -178,6 +181,10 @@ def main() -> None:
         metavar=("BASELINE", "SMART"),
         help="print smart / baseline of two runs' --json files and stop",
     )
+    p.add_argument("--own-wake", action="store_true",
+                   help="every row with the lifting line's own young wake seen at its panels "
+                   "and panel-mean circulation (own_wake_at_panels, panel_circulation='mean', "
+                   "two of low_speed_wake()'s fixes)")
     p.add_argument("--hart2", action="store_true",
                    help="instead of the seed cases, the HART II studies (BL, MN, MV) with the "
                    "free wake on the --steps x --panels grid, against the measured airloads "
@@ -197,6 +204,9 @@ def main() -> None:
     rotor = load_rotor(a.rotor)
     base = FreeWakeSettings(azimuth_step_deg=num.wake_step_deg, free_turns=num.wake_turns,
                             near_wake=NearWake(panels=num.wake_panels))  # fmt: skip
+    if a.own_wake:
+        base = dataclasses.replace(base, own_wake_at_panels=True, panel_circulation="mean")
+        print("every row: own_wake_at_panels=True, panel_circulation='mean'")
     out = []
     print(f"{os.cpu_count()} CPUs; {a.rotor}; T = {study.target.thrust / 1e3:g} kN, "
           f"hub moments {study.target.roll_moment:g} N m, {num.harmonics} harmonics")  # fmt: skip
