@@ -46,6 +46,7 @@ import time
 from rotorlab.aero.freewake.wake import FreeWakeSettings, NearWake
 from rotorlab.analyses.freewake import free_wake_trim
 from rotorlab.analyses.stability import stability
+from rotorlab.analyses.study import study_wake_settings
 from rotorlab.analyses.trim import TrimSettings
 from rotorlab.definition import load_rotor
 from rotorlab.definition.study import load_study
@@ -118,8 +119,7 @@ def hart2(steps, panels, cases=("bl", "mn", "mv")) -> list:
         study, _ = load_study(f"hart2-{case}")
         num = study.numerics
         rotor = load_rotor(study.rotors[0])
-        base = FreeWakeSettings(azimuth_step_deg=num.wake_step_deg, free_turns=num.wake_turns,
-                                near_wake=NearWake(panels=num.wake_panels))  # fmt: skip
+        base = study_wake_settings(num.model_dump())
         for label, wake in grid(base, steps, panels):
             t0 = time.perf_counter()
             try:
@@ -202,8 +202,7 @@ def main() -> None:
     study, _ = load_study("seed-forward-flight")
     num = study.numerics
     rotor = load_rotor(a.rotor)
-    base = FreeWakeSettings(azimuth_step_deg=num.wake_step_deg, free_turns=num.wake_turns,
-                            near_wake=NearWake(panels=num.wake_panels))  # fmt: skip
+    base = study_wake_settings(num.model_dump())
     if a.own_wake:
         base = dataclasses.replace(base, own_wake_at_panels=True, panel_circulation="mean")
         print("every row: own_wake_at_panels=True, panel_circulation='mean'")
@@ -236,7 +235,7 @@ def main() -> None:
             wall = time.perf_counter() - t0
             c = fw.trim.controls
             ctl = [math.degrees(c[k]) for k in ("theta0", "theta1c", "theta1s")]
-            amp = fw.trim.hub.amplitude(4)[[0, 1, 2, 3, 4]]
+            amp = fw.trim.hub.amplitude(4)[: len(LOADS)]
             if ref is None:
                 ref = amp
             change = 100 * (amp - ref) / ref

@@ -17,8 +17,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from rotorlab.aero.freewake.wake import FreeWakeSettings, sample_blade, tip_vortex_panel
+from rotorlab.aero.freewake.wake import sample_blade, tip_vortex_panel
 from rotorlab.analyses.freewake import free_wake_trim
+from rotorlab.analyses.study import study_wake_settings
 from rotorlab.analyses.trim import TrimSettings
 from rotorlab.definition import load_rotor
 from rotorlab.definition.study import load_study
@@ -32,7 +33,7 @@ def main() -> None:
     for case in ("bl", "mn", "mv"):
         study, _ = load_study(f"hart2-{case}")
         num = study.numerics
-        wake = FreeWakeSettings(azimuth_step_deg=num.wake_step_deg, free_turns=num.wake_turns)
+        wake = study_wake_settings(num.model_dump())
         fw = free_wake_trim(load_rotor(study.rotors[0]), study.flights[0], study.target,
                             settings=TrimSettings(harmonics=num.harmonics), wake=wake)  # fmt: skip
         smp = sample_blade(fw.trim, wake.azimuths(4), wake)

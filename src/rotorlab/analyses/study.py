@@ -138,6 +138,15 @@ def _case_record(tr, inflow: str, stab, times: dict, free_wake=None) -> dict:
     return out
 
 
+def study_wake_settings(numerics: dict):
+    """Return the free wake of a study's ``numerics`` (``Numerics`` as a dict): step, turns, panels."""
+    from ..aero.freewake.wake import FreeWakeSettings, NearWake
+
+    return FreeWakeSettings(azimuth_step_deg=numerics["wake_step_deg"],
+                            free_turns=numerics["wake_turns"],
+                            near_wake=NearWake(panels=numerics["wake_panels"]))  # fmt: skip
+
+
 def forward_flight_task(task: dict) -> list[dict]:
     """One rotor x flight of a forward-flight study: its linear and free-wake cases."""
     from ..definition.flight import FlightCondition, WindTunnelTrim
@@ -167,7 +176,6 @@ def forward_flight_cases(rotor, flight, target, inflows, numerics, stability_opt
     ``aero`` the section model's name (``rotorlab.model.aero_settings``), recorded in each
     case where it is not the default quasi-steady one.
     """
-    from ..aero.freewake.wake import FreeWakeSettings, NearWake
     from ..model import aero_settings
     from .freewake import coupled_settings, free_wake_trim
     from .stability import stability
@@ -224,9 +232,7 @@ def forward_flight_cases(rotor, flight, target, inflows, numerics, stability_opt
                                            {"trim": t_trim, "stability": t_stab}), linear))  # fmt: skip
     if "free-wake" in inflows:
         _say(f"{label}: free-wake trim (wake -> inflow -> re-trim) ...", t0)
-        wake, coupling = coupled_settings(flight.advance_ratio, FreeWakeSettings(
-            azimuth_step_deg=num["wake_step_deg"], free_turns=num["wake_turns"],
-            near_wake=NearWake(panels=num["wake_panels"])))  # fmt: skip
+        wake, coupling = coupled_settings(flight.advance_ratio, study_wake_settings(num))
         t = time.perf_counter()
         try:
             fw = free_wake_trim(rotor, flight, target, settings=settings, wake=wake,

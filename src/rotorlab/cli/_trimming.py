@@ -58,12 +58,11 @@ def trimmed(args, rotor, flight, target, progress=None):
     )
 
     try:
-        panels = getattr(args, "wake_panels", 10)
         wake = FreeWakeSettings(
             azimuth_step_deg=args.wake_step,
             free_turns=args.wake_turns,
-            near_wake=(NearWake(panels=panels, shed=True, root_vortex=True)
-                       if args.closed_wake else NearWake(panels=panels)),
+            near_wake=NearWake(panels=args.wake_panels, shed=args.closed_wake,
+                               root_vortex=args.closed_wake),
         )  # fmt: skip
         wake.azimuths(rotor.rotor.number_of_blades)
     except ValueError as exc:
